@@ -10,9 +10,7 @@ from __future__ import annotations
 
 import glob
 import os
-import shutil
 import sys
-import tempfile
 import time
 from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass, field
@@ -265,32 +263,3 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
     stats = RunStats(label, prediction.num_frames, seen, sparsity, seconds, int(peak), kind, dtype_name(dtype),
                      str(device), counts)
     return RunResult(prediction, stats)
-
-
-# ---- output folders -------------------------------------------------------------------------------------------------
-@contextmanager
-def staged_output(out: str | os.PathLike, overwrite: bool = False) -> Iterator[Path]:
-    """A temporary folder next to ``out`` that becomes ``out`` when the block succeeds; on any error it is deleted
-    and ``out`` is untouched. ``out`` must not exist (or be an empty folder) unless ``overwrite``."""
-    out = Path(out).expanduser()
-    if out.exists() and not out.is_dir():
-        raise Saf3rError(f"--out {out}: exists and is not a folder")
-    if out.is_dir() and any(out.iterdir()) and not overwrite:
-        raise Saf3rError(f"--out {out}: folder exists and is not empty; choose a new folder or pass --overwrite")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    stage = Path(tempfile.mkdtemp(prefix=f".{out.name}.partial-", dir=out.parent))
-    umask = os.umask(0)
-    os.umask(umask)
-    stage.chmod(0o777 & ~umask)  # mkdtemp makes it private; the result should look like any new folder
-    try:
-        yield stage
-    except BaseException:
-        shutil.rmtree(stage, ignore_errors=True)
-        raise
-    if out.exists():
-        old = out.with_name(f".{out.name}.old-{os.getpid()}")
-        out.rename(old)
-        stage.rename(out)
-        shutil.rmtree(old, ignore_errors=True)
-    else:
-        stage.rename(out)

@@ -13,7 +13,7 @@ SPARSE_PROFILE = "uniform:stride,stride=4"
 
 def add_arguments(parser) -> None:
     parser.add_argument("--out", default="saf3r_demo", metavar="DIR", help="output folder (default: saf3r_demo)")
-    parser.add_argument("--overwrite", action="store_true", help="replace a non-empty --out folder")
+    parser.add_argument("--overwrite", action="store_true", help="replace what an earlier saf3r run wrote in --out (other files there are kept)")
     parser.add_argument("--views", type=int, default=8, help="number of rendered views (default: 8)")
     parser.add_argument("--height", type=int, default=140, help="image height in pixels (default: 140)")
     parser.add_argument("--width", type=int, default=182, help="image width in pixels (default: 182)")
@@ -58,6 +58,7 @@ def run(args) -> int:
     from saf3r_adapters.errors import Saf3rError
     from saf3r_adapters.exports import export_prediction
     from saf3r_adapters.metrics import prediction_deviation
+    from saf3r_adapters.outputs import output_folder
     from saf3r_adapters.report import write_report
 
     from .eval import format_table
@@ -68,7 +69,7 @@ def run(args) -> int:
                          f"got {args.views}")
     device = I.resolve_device(args.device)
     weights = args.weights or cached_weights() or "random"
-    with I.staged_output(args.out, args.overwrite) as stage:
+    with output_folder(args.out, args.overwrite) as stage:
         log(args, f"rendering {args.views} views of {args.width}x{args.height} pixels")
         scene = render_demo_scene(args.views, args.height, args.width)
         paths = write_scene(scene, stage / "scene")

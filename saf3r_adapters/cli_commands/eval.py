@@ -23,7 +23,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--gt-samples", type=int, default=None,
                         help="points sampled from a ground-truth mesh (default: the benchmark's 1,000,000)")
     parser.add_argument("--out", default=None, metavar="FILE",
-                        help="JSON results (default: eval_<model>_<dataset>.json)")
+                        help="JSON results (default: eval_<model>_<dataset>.json; created with its parent folders)")
+    parser.add_argument("--overwrite", action="store_true", help="replace an existing --out file (never one of the inputs)")
     add_model_arguments(parser)
 
 
@@ -51,37 +52,39 @@ def run(args) -> int:
 
     from saf3r_adapters import inference as I
     from saf3r_adapters.datasets import evaluate_scene, load_scenes, summarize
+    from saf3r_adapters.outputs import output_file
 
-    scenes = load_scenes(args.dataset, args.root, args.scenes.split(",") if args.scenes else None, args.frames)
-    device = I.resolve_device(args.device)
-    dtype = I.resolve_dtype(args.dtype, device)
-    warmup = I.default_warmup(device) if args.warmup is None else args.warmup
-    log(args, f"{len(scenes)} {args.dataset} scene(s); building {args.model} on {device}")
-    adapter, model, weights = I.load_model(args.model, args.weights, device)
-    runs = {"dense": None}  # the unpatched model
-    if args.profile not in (None, "dense"):
-        runs[args.profile] = I.resolve_profile(args.profile, model, adapter)
-    per_scene: dict[str, dict[str, dict]] = {name: {} for name in runs}
-    for index, scene in enumerate(scenes, start=1):
-        log(args, f"[{index}/{len(scenes)}] {scene.name}: {len(scene)} frames")
-        inputs = adapter.preprocess(model, scene.image_paths, args.resolution)
-        for name, profile in runs.items():
-            result = I.run_model(adapter, model, inputs, profile, dtype, label=f"{scene.name} {name}",
-                                 progress=not args.quiet and sys.stderr.isatty(), backend=args.backend,
-                                 warmup=warmup)
-            scores = evaluate_scene(scene, result.prediction, args.gt_samples)
-            scores["seconds"] = result.stats.seconds
-            scores["sparsity"] = result.stats.sparsity
-            per_scene[name][scene.name] = scores
-    summary = {name: summarize(args.dataset, results) for name, results in per_scene.items()}
-    print(f"saf3r eval: {args.model} (weights: {weights}) on {args.dataset}, {len(scenes)} scene(s), at most "
-          f"{args.frames} frames each")
-    print(format_table(summary))
     out = Path(args.out or f"eval_{args.model}_{args.dataset}.json")
-    record = {"model": args.model, "weights": weights, "dataset": args.dataset, "root": str(args.root),
-              "frames": args.frames, "profile": args.profile, "gt_samples": args.gt_samples, "mean": summary,
-              "scenes": {name: {scene: {k: float(v) for k, v in scores.items() if not k.startswith("_")}
-                                for scene, scores in results.items()} for name, results in per_scene.items()}}
-    out.write_text(json.dumps(record, indent=1))
+    with output_file(out, args.overwrite, inputs=[args.root]) as temp:
+        scenes = load_scenes(args.dataset, args.root, args.scenes.split(",") if args.scenes else None, args.frames)
+        device = I.resolve_device(args.device)
+        dtype = I.resolve_dtype(args.dtype, device)
+        warmup = I.default_warmup(device) if args.warmup is None else args.warmup
+        log(args, f"{len(scenes)} {args.dataset} scene(s); building {args.model} on {device}")
+        adapter, model, weights = I.load_model(args.model, args.weights, device)
+        runs = {"dense": None}  # the unpatched model
+        if args.profile not in (None, "dense"):
+            runs[args.profile] = I.resolve_profile(args.profile, model, adapter)
+        per_scene: dict[str, dict[str, dict]] = {name: {} for name in runs}
+        for index, scene in enumerate(scenes, start=1):
+            log(args, f"[{index}/{len(scenes)}] {scene.name}: {len(scene)} frames")
+            inputs = adapter.preprocess(model, scene.image_paths, args.resolution)
+            for name, profile in runs.items():
+                result = I.run_model(adapter, model, inputs, profile, dtype, label=f"{scene.name} {name}",
+                                     progress=not args.quiet and sys.stderr.isatty(), backend=args.backend,
+                                     warmup=warmup)
+                scores = evaluate_scene(scene, result.prediction, args.gt_samples)
+                scores["seconds"] = result.stats.seconds
+                scores["sparsity"] = result.stats.sparsity
+                per_scene[name][scene.name] = scores
+        summary = {name: summarize(args.dataset, results) for name, results in per_scene.items()}
+        print(f"saf3r eval: {args.model} (weights: {weights}) on {args.dataset}, {len(scenes)} scene(s), at most "
+              f"{args.frames} frames each")
+        print(format_table(summary))
+        record = {"model": args.model, "weights": weights, "dataset": args.dataset, "root": str(args.root),
+                  "frames": args.frames, "profile": args.profile, "gt_samples": args.gt_samples, "mean": summary,
+                  "scenes": {name: {scene: {k: float(v) for k, v in scores.items() if not k.startswith("_")}
+                                    for scene, scores in results.items()} for name, results in per_scene.items()}}
+        temp.write_text(json.dumps(record, indent=1))
     print(f"wrote {out}")
     return 0

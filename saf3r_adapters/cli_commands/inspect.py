@@ -16,7 +16,9 @@ KIND_COLOURS = {"dense": "#4d4d4d", "skip": "#ffffff", "stride": "#4c72b0", "qpr
 
 def add_arguments(parser) -> None:
     parser.add_argument("profile", metavar="PROFILE", help="a profile file (YAML, or original SAF3R JSON) or name")
-    parser.add_argument("--png", metavar="FILE", help="also draw the layer x head grid coloured by kernel kind")
+    parser.add_argument("--png", metavar="FILE", help="also draw the layer x head grid coloured by kernel kind "
+                                                      "(created with its parent folders)")
+    parser.add_argument("--overwrite", action="store_true", help="replace an existing --png file (never one of the inputs)")
     parser.add_argument("--frames", type=int, default=None,
                         help="layout for the sparsity: frames (default: the search's calibration layout, else 128)")
     parser.add_argument("--grid", type=int, nargs=2, default=None, metavar=("ROWS", "COLS"),
@@ -28,11 +30,14 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     from saf3r_adapters.loading import load_profile
 
+    from saf3r_adapters.outputs import output_file
+
     profile = load_profile(args.profile)
     layout, source = stated_layout(profile, args.frames, args.grid, args.special)
     print(report(profile, layout, source))
     if args.png:
-        draw(profile, args.png)
+        with output_file(args.png, args.overwrite, inputs=[args.profile], option="--png") as temp:
+            draw(profile, temp)
         print(f"wrote {args.png}")
     return 0
 

@@ -19,7 +19,8 @@ def add_arguments(parser) -> None:
                         help="at most this many frames per scene, sampled uniformly (default: 128)")
     parser.add_argument("--resolution", type=int, default=None,
                         help="input size for the model's preprocessing (default: the model's own)")
-    parser.add_argument("--out", required=True, help="output profile (YAML)")
+    parser.add_argument("--out", required=True, help="output profile (YAML; created with its parent folders)")
+    parser.add_argument("--overwrite", action="store_true", help="replace an existing --out file (never one of the inputs)")
     parser.add_argument("--device", default=None, help="torch device (default: cuda if available, else cpu)")
     parser.add_argument("--dtype", choices=["auto", *DTYPES], default="auto",
                         help="autocast dtype of the forward (default: bf16 on CUDA, fp32 on CPU)")
@@ -33,22 +34,25 @@ def run(args) -> int:
 
     from saf3r_adapters.calibration import load_calibration
     from saf3r_adapters.errors import Saf3rError
+    from saf3r_adapters.outputs import output_file
     from saf3r_adapters.profiler import profile_model
     from saf3r_adapters.registry import get_registry
 
     if args.frames < 1:
         raise Saf3rError(f"--frames must be >= 1, got {args.frames}")
-    device = torch.device(args.device or ("cuda" if torch.cuda.is_available() else "cpu"))
-    dtype_name = args.dtype if args.dtype != "auto" else ("bf16" if device.type == "cuda" else "fp32")
-    autocast = None if dtype_name == "fp32" else getattr(torch, DTYPES[dtype_name])
-    adapter = get_registry().adapter_for_model_name(args.model)
-    model = adapter.build(args.model, args.weights, device)
-    scenes = load_calibration(adapter, model, args.calib, args.frames, args.resolution)
-    profile = profile_model(model, scenes, sparsity=args.sparsity, adapter=adapter, progress=not args.no_progress,
-                            backend=args.backend, autocast_dtype=autocast, description=scenes.description)
-    profile.provenance.update(weights=args.weights, device=str(device), dtype=dtype_name,
-                              command="saf3r profile")
-    path = profile.save(args.out)
+    with output_file(args.out, args.overwrite, inputs=args.calib) as temp:
+        device = torch.device(args.device or ("cuda" if torch.cuda.is_available() else "cpu"))
+        dtype_name = args.dtype if args.dtype != "auto" else ("bf16" if device.type == "cuda" else "fp32")
+        autocast = None if dtype_name == "fp32" else getattr(torch, DTYPES[dtype_name])
+        adapter = get_registry().adapter_for_model_name(args.model)
+        model = adapter.build(args.model, args.weights, device)
+        scenes = load_calibration(adapter, model, args.calib, args.frames, args.resolution)
+        profile = profile_model(model, scenes, sparsity=args.sparsity, adapter=adapter, progress=not args.no_progress,
+                                backend=args.backend, autocast_dtype=autocast, description=scenes.description)
+        profile.provenance.update(weights=args.weights, device=str(device), dtype=dtype_name,
+                                  command="saf3r profile")
+        profile.save(temp)
+    path = args.out
     search = profile.search
     print(f"wrote {path}: {profile.model}, {profile.num_layers} global layers x {profile.num_heads} heads, "
           f"sparsity {search['sparsity']:.3f} (target {search['sparsity_target']}) on "

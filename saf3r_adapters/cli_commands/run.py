@@ -35,8 +35,9 @@ def add_arguments(parser) -> None:
                         help="built-in profile name, profile file (saf3r YAML or original SAF3R JSON), hf:// URL, "
                              "'uniform:KIND[,param=value...]' (e.g. uniform:stride,stride=4) or 'dense' "
                              "(default: dense)")
-    parser.add_argument("--out", required=True, metavar="DIR", help="output folder (must not exist or be empty)")
-    parser.add_argument("--overwrite", action="store_true", help="replace a non-empty --out folder")
+    parser.add_argument("--out", required=True, metavar="DIR", help="output folder (missing or empty; created with its parents)")
+    parser.add_argument("--overwrite", action="store_true", help="replace what an earlier saf3r run wrote in --out (other files there are kept; "
+                             "an --out holding the input images is always refused)")
     parser.add_argument("--compare-dense", action="store_true",
                         help="also run the unpatched model; report the deviation and speed-up, write dense/ and "
                              "report.png")
@@ -73,6 +74,7 @@ def run(args) -> int:
     from saf3r_adapters.errors import Saf3rError
     from saf3r_adapters.exports import export_prediction
     from saf3r_adapters.metrics import prediction_deviation
+    from saf3r_adapters.outputs import output_folder
     from saf3r_adapters.report import write_report
 
     if not 0 <= args.conf_percentile <= 100:
@@ -82,7 +84,7 @@ def run(args) -> int:
     dtype = I.resolve_dtype(args.dtype, device)
     warmup = I.default_warmup(device) if args.warmup is None else args.warmup
     names = [p.name for p in images]
-    with I.staged_output(args.out, args.overwrite) as stage:
+    with output_folder(args.out, args.overwrite, inputs=images) as stage:
         log(args, f"building {args.model} on {device}")
         adapter, model, weights = I.load_model(args.model, args.weights, device)
         profile = I.resolve_profile(args.profile, model, adapter)
