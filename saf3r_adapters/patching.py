@@ -49,6 +49,11 @@ class PatchHandle:
         _PATCHED[model] = self
 
     def _install(self, attend_factory: AttendFactory | None) -> None:
+        # The per-input index (DINO Top-K) lives from the first layer that builds it to the last one that reads it;
+        # dropping it there keeps it out of the rest of the forward (the later layers and the heads).
+        index_layers = [site.layer for site in self.sites
+                        if any(spec.needs_dino_index for spec in self.profile.layers[site.layer])]
+        self._last_index_layer = max(index_layers, default=None)
         for site in self.sites:
             if "forward" in site.module.__dict__:
                 raise Saf3rError(f"{site.path}: its forward is already replaced on this instance (another patch?)")
@@ -98,11 +103,17 @@ class PatchHandle:
         self.last_anchor = index
 
     def _attend_fn(self, plan: LayerPlan, site):
+        last_index_layer = site.layer == self._last_index_layer
+
         def attend(q, k, v):
+            context = self._require_context()
             try:
-                return run_layer(plan, q, k, v, self._require_context(), self.backend)
+                out = run_layer(plan, q, k, v, context, self.backend)
             except ValueError as exc:
                 raise Saf3rError(f"{site.path} (global layer {site.layer}): {exc}") from None
+            if last_index_layer:
+                context.release()
+            return out
         return attend
 
     # ---- removal ----------------------------------------------------------------------------------------------

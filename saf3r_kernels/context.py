@@ -13,7 +13,8 @@ class KernelContext:
 
     ``dino_features``: ``[B, S, P, C]`` patch features from the adapter's DINO tap, in global-block frame order,
     or None when the model's DINO tap did not fire (then ``dino_topk`` heads with ``source="dino"`` fail loudly).
-    Index tensors (static key sets, DINO Top-K) are cached here and dropped with the context, i.e. on the next input.
+    Per-input index tensors (DINO Top-K) are cached here; the patch drops them (:meth:`release`) after the last
+    layer that reads them, and with the context, i.e. on the next input.
     """
 
     def __init__(self, layout: TokenLayout, dino_features: torch.Tensor | None = None):
@@ -28,3 +29,7 @@ class KernelContext:
 
     def has(self, key: Hashable) -> bool:
         return key in self._cache
+
+    def release(self) -> None:
+        """Drop the cached indices (their memory goes back to the allocator once no kernel holds them)."""
+        self._cache.clear()

@@ -26,6 +26,17 @@ class HeadGroup:
     spec: KernelSpec
     heads: tuple[int, ...]
 
+    @property
+    def runs(self) -> tuple[slice, ...]:
+        """The heads as maximal runs of consecutive heads: each run is a view of q/k/v, so no copy is made."""
+        runs, start = [], self.heads[0]
+        for prev, head in zip(self.heads, self.heads[1:]):
+            if head != prev + 1:
+                runs.append(slice(start, prev + 1))
+                start = head
+        runs.append(slice(start, self.heads[-1] + 1))
+        return tuple(runs)
+
 
 class LayerPlan:
     """The kernel of every head of one global layer, as head groups (heads sharing one spec)."""
@@ -36,7 +47,6 @@ class LayerPlan:
         for head, spec in enumerate(self.specs):
             by_spec.setdefault(spec, []).append(head)
         self.groups = tuple(HeadGroup(spec, tuple(heads)) for spec, heads in by_spec.items())
-        self._head_index: dict[tuple, torch.Tensor] = {}
 
     @property
     def num_heads(self) -> int:
@@ -45,12 +55,6 @@ class LayerPlan:
     @property
     def is_dense(self) -> bool:
         return all(isinstance(s, Dense) for s in self.specs)
-
-    def head_index(self, group: HeadGroup, device) -> torch.Tensor:
-        key = (group.heads, str(device))
-        if key not in self._head_index:
-            self._head_index[key] = torch.tensor(group.heads, device=device)
-        return self._head_index[key]
 
 
 def implementation(kind: str, tensor: torch.Tensor, backend: str) -> KernelFn:
@@ -77,8 +81,10 @@ def run_layer(plan: LayerPlan, q: torch.Tensor, k: torch.Tensor, v: torch.Tensor
     Returns:
         ``[B, H, N, D]`` in v's dtype, head h computed by ``plan.specs[h]``.
 
-    An all-dense plan calls SDPA exactly as the upstream attention does (bitwise the same output). Otherwise q and
-    k are cast to v's dtype first: under autocast, LayerNorm q/k norms return fp32, which SDPA would cast itself.
+    An all-dense plan calls SDPA exactly as the upstream attention does (bitwise the same output). Otherwise each
+    group runs on views of q/k/v, one run of consecutive heads at a time, with q and k cast to v's dtype per run:
+    under autocast, LayerNorm q/k norms return fp32, and a run-sized cast (instead of SDPA's whole-tensor one) keeps
+    the peak memory below the dense layer's.
     """
     if q.shape[1] != plan.num_heads:
         raise ValueError(f"layer plan has {plan.num_heads} heads, the attention input has {q.shape[1]}")
@@ -87,13 +93,9 @@ def run_layer(plan: LayerPlan, q: torch.Tensor, k: torch.Tensor, v: torch.Tensor
                          f"{ctx.layout.num_tokens} ({ctx.layout})")
     if plan.is_dense:
         return F.scaled_dot_product_attention(q, k, v)
-    q, k = q.to(v.dtype), k.to(v.dtype)
-    if len(plan.groups) == 1:
-        group = plan.groups[0]
-        return implementation(group.spec.kind, q, backend)(group.spec, q, k, v, ctx)
     out = torch.empty_like(v)
     for group in plan.groups:
-        heads = plan.head_index(group, q.device)
-        sub = [x.index_select(1, heads) for x in (q, k, v)]
-        out.index_copy_(1, heads, implementation(group.spec.kind, q, backend)(group.spec, *sub, ctx))
+        fn = implementation(group.spec.kind, q, backend)
+        for run in group.runs:
+            out[:, run] = fn(group.spec, q[:, run].to(v.dtype), k[:, run].to(v.dtype), v[:, run], ctx)
     return out

@@ -119,6 +119,12 @@ def _token_tiles(layout: TokenLayout, tile: int, device: torch.device) -> torch.
 
 
 @lru_cache(maxsize=64)
+def _query_tiles(layout: TokenLayout, device: torch.device) -> torch.Tensor:
+    """int32 :func:`_token_tiles` of :data:`triton_dino.QUERY_TILE` patch queries, for the token-mode kernel."""
+    return _token_tiles(layout, triton_dino.QUERY_TILE, device).to(torch.int32)
+
+
+@lru_cache(maxsize=64)
 def _block_lists(layout: TokenLayout, block: int, device: torch.device) -> torch.Tensor:
     """``[S·ceil(P/block), block]`` patch ids of the ``block``-wise mode's blocks (consecutive patches)."""
     return _runs(torch.arange(layout.num_patches), layout, block).to(device)
@@ -184,8 +190,13 @@ def union_lists(local_index: torch.Tensor, members: torch.Tensor, layout: TokenL
     return stop - count.view(b, g), stop, torch.cat(keys), torch.cat(masks) if token_mode else None
 
 
+FUSED_TOPK_MAX = 16
+"""Largest per-frame K the fused Triton index kernel takes: it unrolls K selection rounds, so a larger K is a large
+compile; above it the index is chunked matmuls + ``torch.topk`` (:func:`indices.per_frame_topk`)."""
+
+
 def dino_local_index(spec: DinoTopK, q, k, ctx: KernelContext) -> torch.Tensor:
-    """``[B, S·P, S, topk]`` per-frame Top-K patch indices of every patch query (fused Triton kernel), computed
+    """``[B, S·P, S, topk]`` per-frame Top-K patch indices (int16 where P < 2**15) of every patch query, computed
     once per input and shared by every head; same selection as :func:`reference.dino_index` (up to ties and the
     inputs' precision: DINO features are normalized in fp32, then compared in q's dtype)."""
     lay = ctx.layout
@@ -200,16 +211,23 @@ def dino_local_index(spec: DinoTopK, q, k, ctx: KernelContext) -> torch.Tensor:
                 raise ValueError(f"dino_topk: features cover {ctx.dino_features.shape[1]} frames × "
                                  f"{ctx.dino_features.shape[2]} patches, the layout has {s} × {p}")
             feats = F.normalize(ctx.dino_features.float(), dim=-1).to(q.dtype).flatten(1, 2)
-            return triton_dino.per_frame_topk(feats, s, p, p, 0, spec.topk)
-        return triton_dino.per_frame_topk(q[:, 0], s, p, lay.tokens_per_frame, lay.special_before, spec.topk,
-                                          keys=k[:, 0])
+            rows, keys, frame_len, skip = feats, feats, p, 0
+        else:
+            rows, keys, frame_len, skip = q[:, 0], k[:, 0], lay.tokens_per_frame, lay.special_before
+        if spec.topk <= FUSED_TOPK_MAX:
+            return triton_dino.per_frame_topk(rows, s, p, frame_len, skip, spec.topk, keys=keys)
+        patch = torch.arange(s * p, device=q.device)
+        patch = patch // p * frame_len + skip + patch % p
+        dtype = torch.int16 if p < 2 ** 15 else torch.int32
+        return indices.per_frame_topk(rows[:, patch], keys[:, patch].unflatten(1, (s, p)), spec.topk, dtype=dtype)
 
     return ctx.cached(("fast_dino_index", spec.source, spec.topk), build)
 
 
 def dino_lists(spec: DinoTopK, q, k, ctx: KernelContext, tile: int):
     """Tiles and their key lists for :func:`triton_dino.tile_attention`, cached per input:
-    ``(tile_rows [T, BM] int32, list_start [B, T], list_stop [B, T], keys, masks | None)``."""
+    ``(tile_rows [T, BM] int32, list_start [B, T], list_stop [B, T], keys, masks | None)``. Token mode runs
+    :func:`triton_dino.query_attention` instead; ``token`` lists remain for the layer benchmark's comparison."""
     lay = ctx.layout
     token_mode = spec.mode == "token"
 
@@ -235,7 +253,9 @@ def dino_lists(spec: DinoTopK, q, k, ctx: KernelContext, tile: int):
 
 
 def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext, tile: int = TOKEN_TILE):
-    """``tile``: patch queries per token-mode tile (a power of two, 16..64); block mode tiles follow ``spec.block``."""
+    """Token mode: :func:`triton_dino.query_attention` straight from the per-frame index (exact per query, no
+    memory beyond the index). Block mode: :func:`triton_dino.tile_attention` over each block's union list
+    (``tile``: only for the layer benchmark's token-mode lists)."""
     lay = ctx.layout
     out = torch.empty_like(v)
     special = _special(lay, q.device)
@@ -243,8 +263,14 @@ def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext, tile: int = TOKEN_TIL
         keys = slice(None, None, spec.special_stride)
         out.index_copy_(2, special, F.scaled_dot_product_attention(q.index_select(2, special), k[:, :, keys],
                                                                    v[:, :, keys]))
-    tile_rows, start, stop, keys, masks = dino_lists(spec, q, k, ctx, tile)
     extra = special.to(torch.int32) if spec.keep_special else special.new_empty(0, dtype=torch.int32)
+    if spec.mode == "token":
+        index = dino_local_index(spec, q, k, ctx)
+        tiles = _query_tiles(lay, q.device)
+        triton_dino.query_attention(q, k, v, out, tiles, index, lay.num_patches, lay.tokens_per_frame,
+                                    lay.special_before, extra)
+        return out
+    tile_rows, start, stop, keys, masks = dino_lists(spec, q, k, ctx, tile)
     triton_dino.tile_attention(q, k, v, out, tile_rows, start, stop, keys, masks, extra)
     return out
 

@@ -66,14 +66,15 @@ def qprobe_keys(spec: QProbeTopK, q: torch.Tensor, k: torch.Tensor, layout: Toke
 
 
 def per_frame_topk(queries: torch.Tensor, keys: torch.Tensor, topk: int,
-                   chunk_bytes: int = TOPK_CHUNK_BYTES) -> torch.Tensor:
+                   chunk_bytes: int = TOPK_CHUNK_BYTES, dtype: torch.dtype = torch.long) -> torch.Tensor:
     """For every query token and every frame, the ``topk`` most similar key tokens of that frame.
 
     Args:
         queries: ``[B, Nq, C]`` query features.
         keys: ``[B, S, P, C]`` key features per frame.
     Returns:
-        ``[B, Nq, S, topk]`` patch indices (0..P-1) inside each frame, by decreasing similarity (dot product).
+        ``[B, Nq, S, topk]`` patch indices (0..P-1) inside each frame, by decreasing similarity (dot product), in
+        ``dtype``.
     Computed in query chunks, so memory is O(chunk_bytes + Nq·S·topk).
     """
     b, nq, c = queries.shape
@@ -81,7 +82,7 @@ def per_frame_topk(queries: torch.Tensor, keys: torch.Tensor, topk: int,
     topk = min(topk, p)
     keys_flat = keys.reshape(b, s * p, c).transpose(1, 2)  # [B, C, S·P]
     rows = max(1, chunk_bytes // max(1, b * s * p * 4))
-    out = torch.empty(b, nq, s, topk, dtype=torch.long, device=queries.device)
+    out = torch.empty(b, nq, s, topk, dtype=dtype, device=queries.device)
     for start in range(0, nq, rows):
         sim = torch.bmm(queries[:, start:start + rows], keys_flat).view(b, -1, s, p)
         out[:, start:start + rows] = sim.topk(topk, dim=-1).indices

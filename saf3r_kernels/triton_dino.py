@@ -1,14 +1,14 @@
 """Triton kernels of the ``dino_topk`` kind.
 
-Two kernels, both written with plain pointer arithmetic (no block pointers, so they run on Triton 3.2 to 3.9 and
-under ``TRITON_INTERPRET=1`` on CPU tensors):
+Three kernels, written with plain pointer arithmetic (no block pointers, so they run on Triton 3.2 to 3.9 and under
+``TRITON_INTERPRET=1`` on CPU tensors), each with one fixed launch configuration: no autotuning, so nothing is
+compiled or benchmarked per sequence length, and Triton's on-disk cache holds everything a new process needs.
 
-- :func:`tile_attention`: attention of query *tiles* (16 to 128 patch queries of one frame) over a key list shared
-  by the tile (CSR: one ``[start, stop)`` range per tile into ``keys``), K/V rows gathered by index inside the
-  kernel, ``tl.dot`` on tensor cores, exp2 online softmax with fp32 accumulation. In token mode a 64-bit membership
-  word per listed key says which of the tile's (≤ 64) queries may attend it, so the result is exact per query; in
-  block mode every query of the tile attends the whole list. A second, unmasked key list (``extra``, the special
-  tokens) is attended by every query.
+- :func:`query_attention` (token mode): every patch query attends exactly its own per-frame Top-K keys, read
+  straight from the ``[B, S·P, S, K]`` int16 index (no union lists, so no memory beyond the index). A program
+  holds a tile of 16 spatially coherent queries; per step it gathers each query's next keys and scores them with
+  one ``tl.dot`` masked to the query's own columns (block diagonal), so neighbouring queries' shared keys hit L1/L2.
+- :func:`tile_attention` (block mode): attention of query tiles over a key list shared by the tile (CSR).
 - :func:`per_frame_topk`: for every query row and every frame, the ``topk`` most similar key rows of that frame,
   fused (the similarity tile never leaves the chip), so the per-input index costs O(N·S·K) memory and no N² traffic.
 
@@ -29,11 +29,15 @@ MASK_BITS = 64
 """Queries per tile in token mode: one bit of an int64 membership word each."""
 
 
-def _configs(options: list[dict]) -> list[triton.Config]:
-    """Autotuning candidates; the interpreter ignores warps and stages, so it gets the first one only."""
-    chosen = options[:1] if _INTERPRET else options
-    return [triton.Config({k: v for k, v in o.items() if k not in ("num_warps", "num_stages")},
-                          num_warps=o["num_warps"], num_stages=o["num_stages"]) for o in chosen]
+QUERY_TILE = 16
+"""Patch queries per program of :func:`query_attention` (the smallest ``tl.dot`` height)."""
+QUERY_KEYS_PER_STEP = 8
+"""Keys of each query gathered per step of :func:`query_attention` (a power of two; 2 frames at K = 4)."""
+
+
+def _launch(num_warps: int, num_stages: int) -> dict:
+    # The interpreter ignores warps and stages; on GPU these are fixed per kernel (see the kernels' comments).
+    return {} if _INTERPRET else {"num_warps": num_warps, "num_stages": num_stages}
 
 
 def _dot_precision(dtype: torch.dtype) -> str:
@@ -58,15 +62,6 @@ def _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, 
     return acc, m_new, l_i
 
 
-@triton.autotune(
-    configs=_configs([
-        {"BN": 64, "num_warps": 4, "num_stages": 3},
-        {"BN": 64, "num_warps": 8, "num_stages": 3},
-        {"BN": 32, "num_warps": 4, "num_stages": 4},
-        {"BN": 128, "num_warps": 8, "num_stages": 2},
-    ]),
-    key=["D", "BM", "TOKEN_MODE"],
-)
 @triton.jit
 def _tile_attention_kernel(
     Q, K, V, O,
@@ -155,20 +150,105 @@ def tile_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torch
         v.stride(0), v.stride(1), v.stride(2), out.stride(0), out.stride(1), out.stride(2),
         tile_rows, list_start, list_stop, keys, masks if token_mode else keys, extra_ptr,
         extra.numel(), num_tiles, h, LOG2E / math.sqrt(d),
-        D=d, BM=bm, TOKEN_MODE=token_mode, DOT_PRECISION=_dot_precision(q.dtype),
+        D=d, BM=bm, BN=64, TOKEN_MODE=token_mode, DOT_PRECISION=_dot_precision(q.dtype), **_launch(4, 3),
     )
 
 
-@triton.autotune(
-    configs=_configs([
-        {"BM": 64, "BN": 128, "num_warps": 4, "num_stages": 2},
-        {"BM": 64, "BN": 64, "num_warps": 4, "num_stages": 2},
-        {"BM": 128, "BN": 64, "num_warps": 8, "num_stages": 2},
-        {"BM": 128, "BN": 128, "num_warps": 8, "num_stages": 2},
-        {"BM": 128, "BN": 128, "num_warps": 4, "num_stages": 2},
-    ]),
-    key=["C", "TOPK"],
-)
+@triton.jit
+def _query_attention_kernel(
+    Q, K, V, O, Index,
+    stride_qb, stride_qh, stride_qn, stride_kb, stride_kh, stride_kn,
+    stride_vb, stride_vh, stride_vn, stride_ob, stride_oh, stride_on, stride_ib, stride_iq,
+    TileRows, Extra, num_extra, H, P, frame_len, frame_skip, keys_per_query, topk, qk_scale,
+    D: tl.constexpr, BM: tl.constexpr, J: tl.constexpr, BN: tl.constexpr, DOT_PRECISION: tl.constexpr,
+):
+    tile = tl.program_id(0)  # fastest: the programs in flight are neighbouring tiles of one head, sharing keys
+    bh = tl.program_id(1)
+    b = (bh // H).to(tl.int64)
+    h = (bh % H).to(tl.int64)
+    offs_m = tl.arange(0, BM)
+    offs_d = tl.arange(0, D)
+    patch = tl.load(TileRows + tile * BM + offs_m)
+    row_ok = patch >= 0
+    patch = tl.where(row_ok, patch, 0).to(tl.int64)
+    rows = (patch // P) * frame_len + frame_skip + patch % P
+    k_base = b * stride_kb + h * stride_kh
+    v_base = b * stride_vb + h * stride_vh
+    q = tl.load(Q + b * stride_qb + h * stride_qh + rows[:, None] * stride_qn + offs_d[None, :],
+                mask=row_ok[:, None], other=0.0)
+    m_i = tl.full([BM], float("-inf"), tl.float32)
+    l_i = tl.zeros([BM], tl.float32)
+    acc = tl.zeros([BM, D], tl.float32)
+
+    # Column c of a step holds key j0 + c % J of tile query c // J: the score tile is masked to its block diagonal.
+    offs_n = tl.arange(0, BN)
+    col_query = offs_n // J
+    col_slot = offs_n % J
+    col_patch = tl.load(TileRows + tile * BM + col_query)
+    col_ok = col_patch >= 0
+    index_row = Index + b * stride_ib + tl.where(col_ok, col_patch, 0).to(tl.int64) * stride_iq
+    own = col_query[None, :] == offs_m[:, None]
+    for j0 in range(0, keys_per_query, J):
+        j = j0 + col_slot
+        ok = col_ok & (j < keys_per_query)
+        local = tl.load(index_row + j, mask=ok, other=0).to(tl.int64)
+        kpos = (j // topk).to(tl.int64) * frame_len + frame_skip + local
+        acc, m_i, l_i = _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, kpos, ok,
+                                      own & ok[None, :], offs_d, qk_scale, DOT_PRECISION)
+    for j in range(0, num_extra, BN):
+        offs = j + offs_n
+        ok = offs < num_extra
+        kpos = tl.load(Extra + offs, mask=ok, other=0).to(tl.int64)
+        acc, m_i, l_i = _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, kpos, ok,
+                                      ok[None, :] & row_ok[:, None], offs_d, qk_scale, DOT_PRECISION)
+
+    l_i = tl.where(l_i == 0.0, 1.0, l_i)
+    out = acc / l_i[:, None]
+    tl.store(O + b * stride_ob + h * stride_oh + rows[:, None] * stride_on + offs_d[None, :],
+             out.to(O.dtype.element_ty), mask=row_ok[:, None])
+
+
+def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torch.Tensor, tile_rows: torch.Tensor,
+                    index: torch.Tensor, num_patches: int, frame_len: int, frame_skip: int,
+                    extra: torch.Tensor) -> None:
+    """Token-mode ``dino_topk``: write into ``out`` the attention of every patch query over its own per-frame
+    Top-K keys (and ``extra``); other rows of ``out`` are left untouched.
+
+    Args:
+        q, k, v, out: ``[B, H, N, D]``, last dimension contiguous, D a power of two ≥ 16.
+        tile_rows: ``[num_tiles, QUERY_TILE]`` int32 patch query ids ``frame·P + patch`` (-1 = padding), spatially
+            coherent tiles (``fast._token_tiles``).
+        index: ``[B, S·P, S, K]`` per-frame Top-K patch ids (0..P-1) inside each key frame, int16 or int32,
+            contiguous in its last two dimensions.
+        num_patches, frame_len, frame_skip: P, tokens per frame, special tokens before a frame's patches: the patch
+            p of frame f is sequence position ``f·frame_len + frame_skip + p``.
+        extra: ``[E]`` int32 keys every patch query also attends (may be empty).
+    """
+    b, h, n, d = q.shape
+    num_tiles, bm = tile_rows.shape
+    num_frames, topk = index.shape[2], index.shape[3]
+    if d < 16 or d & (d - 1) or bm < 16 or bm & (bm - 1):
+        raise ValueError(f"query_attention: head_dim {d} and tile size {bm} must be powers of two ≥ 16")
+    if index.stride(3) != 1 or index.stride(2) != topk:
+        raise ValueError("query_attention: index must be contiguous in its last two dimensions")
+    for name, x in (("q", q), ("k", k), ("v", v), ("out", out)):
+        if x.stride(-1) != 1:
+            raise ValueError(f"query_attention: {name} must be contiguous in its last dimension")
+    if num_tiles == 0:
+        return
+    extra_ptr = extra if extra.numel() else tile_rows  # any valid pointer; never read when num_extra == 0
+    _query_attention_kernel[(num_tiles, b * h)](
+        q, k, v, out, index,
+        q.stride(0), q.stride(1), q.stride(2), k.stride(0), k.stride(1), k.stride(2),
+        v.stride(0), v.stride(1), v.stride(2), out.stride(0), out.stride(1), out.stride(2),
+        index.stride(0), index.stride(1),
+        tile_rows, extra_ptr, extra.numel(), h, num_patches, frame_len, frame_skip, num_frames * topk, topk,
+        LOG2E / math.sqrt(d),
+        D=d, BM=bm, J=QUERY_KEYS_PER_STEP, BN=bm * QUERY_KEYS_PER_STEP, DOT_PRECISION=_dot_precision(q.dtype),
+        **_launch(4, 2),
+    )
+
+
 @triton.jit
 def _per_frame_topk_kernel(
     Qf, Kf, Out,
@@ -244,14 +324,14 @@ def per_frame_topk(features: torch.Tensor, num_frames: int, num_patches: int, fr
     out = torch.empty(b, num_queries, num_frames, topk, dtype=dtype, device=features.device)
     block_c = min(64, max(16, triton.next_power_of_2(c)))
 
-    def grid(meta):
-        return triton.cdiv(num_queries, meta["BM"]), num_frames, b
-
+    block_m, block_n = 64, 128  # the first of the earlier autotuning candidates, the one the interpreter ran
+    grid = (triton.cdiv(num_queries, block_m), num_frames, b)
     _per_frame_topk_kernel[grid](
         features, keys, out,
         features.stride(0), features.stride(1), keys.stride(0), keys.stride(1),
         out.stride(0), out.stride(1), out.stride(2),
         num_queries, num_patches, frame_len, frame_skip, c,
-        TOPK=topk, KP=triton.next_power_of_2(topk), BC=block_c, DOT_PRECISION=_dot_precision(features.dtype),
+        TOPK=topk, KP=triton.next_power_of_2(topk), BC=block_c, BM=block_m, BN=block_n,
+        DOT_PRECISION=_dot_precision(features.dtype), **_launch(4, 2),
     )
     return out

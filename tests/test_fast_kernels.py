@@ -144,6 +144,38 @@ def _dino_case(spec, layout, dtype, tile=16, heads=2, features=None):
     return _rel_err(out, ref)
 
 
+def _attention_oracle(q, k, v, allowed, dtype):
+    """Masked attention ``allowed [B, Nq, N]`` with q·k and p·v in ``dtype`` and softmax in fp32 (how the kernels
+    round), or entirely in float64 when ``dtype`` is float64: the oracle."""
+    wide = torch.float64 if dtype == torch.float64 else torch.float32
+    scores = (q.to(dtype) @ k.to(dtype).transpose(-1, -2)).to(wide) * q.shape[-1] ** -0.5
+    p = scores.masked_fill(~allowed[:, None], float("-inf")).softmax(dim=-1)
+    return (p.to(dtype) @ v.to(dtype)).to(dtype)
+
+
+def _query_attention_case(layout, dtype, topk, with_extra):
+    """``(kernel error, same-dtype baseline error)`` against the float64 oracle for token-mode attention over a
+    given per-frame index (random distinct keys per query and frame), patch rows only."""
+    from saf3r_kernels import fast, triton_dino
+
+    gen = torch.Generator().manual_seed(topk)
+    q, k, v = (x * 2 for x in _qkv(layout, batch=2, heads=2, dim=32, dtype=dtype, seed=3))
+    s, p = layout.num_frames, layout.num_patches
+    index = torch.rand(2, s * p, s, p, generator=gen).argsort(-1)[..., :topk].to(torch.int16).contiguous()
+    extra = layout.special_index(torch.device("cpu")) if with_extra else torch.empty(0, dtype=torch.long)
+    out = torch.zeros_like(v)
+    triton_dino.query_attention(q, k, v, out, fast._query_tiles(layout, torch.device("cpu")), index, p,
+                                layout.tokens_per_frame, layout.special_before, extra.to(torch.int32))
+    patch = layout.patch_index(torch.device("cpu")).flatten()
+    keys = (index.long() + layout.patch_index(torch.device("cpu"))[:, 0].view(1, 1, s, 1)).flatten(2)
+    allowed = torch.zeros(2, s * p, layout.num_tokens, dtype=torch.bool).scatter_(2, keys, True)
+    allowed[:, :, extra] = True
+    qp = q[:, :, patch]
+    oracle = _attention_oracle(qp.double(), k.double(), v.double(), allowed, torch.float64)
+    baseline = _attention_oracle(qp, k, v, allowed, dtype)
+    return _rel_err(out[:, :, patch].double(), oracle), _rel_err(baseline.double(), oracle)
+
+
 def _topk_case(channels, dtype):
     """Share of per-frame Top-K indices of the fused kernel that differ from ``indices.per_frame_topk``."""
     from saf3r_kernels import indices, triton_dino
@@ -157,7 +189,8 @@ def _topk_case(channels, dtype):
 
 
 def _interpreter_cases():
-    """``(name, thunk, bound)``: the thunk returns an error the case must keep at or under ``bound``."""
+    """``(name, thunk, bound)``: the thunk returns an error the case must keep at or under ``bound``; with bound
+    ``"2x"`` it returns ``(error, baseline error)`` against the float64 oracle."""
     cases = []
     for dtype, bound in ((torch.float32, 1e-5), (torch.float16, 2e-3)):
         tag = str(dtype).split(".")[-1]
@@ -177,6 +210,11 @@ def _interpreter_cases():
         cases.append((f"dino_tile64-{tag}",
                       lambda dtype=dtype: _dino_case(DinoTopK(topk=3, source="qk"), big, dtype, tile=64, heads=1),
                       bound))
+        for with_extra in (False, True):
+            for topk in (1, 3, 4):  # keys per query a multiple of the step (8), and not
+                name = f"query_attention-k{topk}{'-extra' if with_extra else ''}-{tag}"
+                cases.append((name, lambda dtype=dtype, topk=topk, with_extra=with_extra: _query_attention_case(
+                    LAYOUTS["vggt_like"], dtype, topk, with_extra), "2x"))
         for channels in TOPK_CHANNELS:
             cases.append((f"per_frame_topk-c{channels}-{tag}",
                           lambda channels=channels, dtype=dtype: _topk_case(channels, dtype), 0.0))
@@ -186,7 +224,11 @@ def _interpreter_cases():
 def _run_interpreter_cases() -> None:
     for name, run, bound in _interpreter_cases():
         try:
-            result = {"name": name, "value": run(), "bound": bound}
+            value = run()
+            if bound == "2x":  # flash-attention's rule: within 2x the same-dtype baseline's error (+ fp32 eps)
+                value, baseline = value
+                bound = 2 * baseline + 1e-6
+            result = {"name": name, "value": value, "bound": bound}
         except Exception as exc:  # reported to the parent test, which fails with the message
             result = {"name": name, "error": f"{type(exc).__name__}: {exc}"}
         print(json.dumps(result), flush=True)

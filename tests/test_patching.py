@@ -26,3 +26,41 @@ def test_failed_patch_restores_already_patched_sites(toy_registry, toy_model):
                             for name, m in toy_model.named_modules()}
     handle = saf3r.patch(toy_model, "dense")  # the model is not left marked as patched either
     handle.remove()
+
+
+def test_the_per_input_index_is_released_after_the_last_layer_that_reads_it(toy_registry, toy_model, monkeypatch):
+    """The DINO Top-K index lives only from the first to the last dino_topk layer, not through the rest."""
+    import torch
+
+    from saf3r_kernels import KernelContext
+
+    from saf3r_adapters import patching
+    from saf3r_adapters.profile import Profile
+    from saf3r_kernels import DinoTopK, Stride
+
+    cache_sizes = []
+    real_run_layer = patching.run_layer
+
+    def spy(plan, q, k, v, ctx, backend):
+        out = real_run_layer(plan, q, k, v, ctx, backend)
+        cache_sizes.append(len(ctx._cache))
+        return out
+
+    monkeypatch.setattr(patching, "run_layer", spy)
+    released = []
+    monkeypatch.setattr(KernelContext, "release", lambda self: (released.append(len(self._cache)),
+                                                                self._cache.clear()))
+    profile = Profile(adapter="toy", model="toy-tiny", num_heads=2,
+                      layers=[[DinoTopK(topk=2, source="qk"), Stride(stride=2)], [Stride(stride=2)] * 2])
+    with saf3r.patch(toy_model, profile):
+        toy_model(torch.randn(1, 3, 3, 8, 12))
+    assert cache_sizes == [1, 0] and released == [1]
+
+
+def test_head_groups_run_on_views_of_consecutive_heads():
+    from saf3r_kernels import Stride
+    from saf3r_kernels.dispatch import HeadGroup
+
+    group = HeadGroup(Stride(stride=2), (0, 1, 2, 5, 7, 8))
+    assert group.runs == (slice(0, 3), slice(5, 6), slice(7, 9))
+    assert HeadGroup(Stride(stride=2), (4,)).runs == (slice(4, 5),)
