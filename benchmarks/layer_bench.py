@@ -288,7 +288,7 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
     from saf3r_kernels import fast
 
     heads = heads or HEADS
-    tile = tile or fast.TOKEN_TILE
+    tile = tile or fast.TOKEN_TILE  # block mode's tiles follow spec.block; token mode runs query_attention
     layout = layout_for(frames)
     q, k, v = (planted_qkv if inputs == "planted" else random_qkv)(layout, heads, gen)
     ctx = KernelContext(layout)
@@ -300,15 +300,24 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
     try:
         if isinstance(spec, DinoTopK):
             row["index_s"] = timed(lambda: fast.dino_local_index(spec, q, k, KernelContext(layout)), max_reps=3)
-            row["index_and_lists_s"] = timed(
-                lambda: fast.dino_lists(spec, q, k, KernelContext(layout), tile), max_reps=3)
-            tile_rows, start, stop, keys, _ = fast.dino_lists(spec, q, k, ctx, tile)
-            queries_per_tile = (tile_rows >= 0).sum(1).double()
-            processed = (queries_per_tile[None] * (stop - start).double()).sum().item() * 4 * HEAD_DIM * heads
-            row["mean_keys_per_tile"] = (stop - start).double().mean().item()
+            local = fast.dino_local_index(spec, q, k, ctx)
+            row["index_mbytes"] = local.numel() * local.element_size() / 1e6
             row["keys_per_query_kept"] = spec.keys_per_patch_query(layout)
-            row["processed_patch_flops"] = processed
-            row["list_mbytes"] = keys.numel() * (12 if spec.mode == "token" else 4) / 1e6
+            if spec.mode == "token":  # query_attention: each 16-query tile scores 16x its own keys (block diagonal)
+                from saf3r_kernels import triton_dino
+
+                row["processed_patch_flops"] = (4.0 * layout.num_frames * layout.num_patches * HEAD_DIM * heads
+                                                * triton_dino.QUERY_TILE
+                                                * (spec.keys_per_patch_query(layout)))
+            else:
+                row["index_and_lists_s"] = timed(
+                    lambda: fast.dino_lists(spec, q, k, KernelContext(layout), tile), max_reps=3)
+                tile_rows, start, stop, keys, _ = fast.dino_lists(spec, q, k, ctx, tile)
+                queries_per_tile = (tile_rows >= 0).sum(1).double()
+                processed = (queries_per_tile[None] * (stop - start).double()).sum().item() * 4 * HEAD_DIM * heads
+                row["mean_keys_per_tile"] = (stop - start).double().mean().item()
+                row["processed_patch_flops"] = processed
+                row["list_mbytes"] = keys.numel() * 4 / 1e6
         t = timed(lambda: fn(spec, q, k, v, ctx))
         out = fn(spec, q, k, v, ctx)
         rows = sample_rows(layout, gen)

@@ -1,0 +1,114 @@
+"""Cold-process cost of saf3r's kernels: what a user's first forward pays, in fresh processes.
+
+Per model, two child processes share one Triton cache folder (``TRITON_CACHE_DIR``):
+
+1. ``empty cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
+   then dense twice (for reference: dense compiles nothing, but pays CUDA/cuBLAS start-up in its first call too).
+2. ``warm cache, new S``: a new process at ``--frames[1]``, the cache filled by process 1: saf3r twice, dense twice.
+
+Reported per process and configuration: the first and second forward's latency (CUDA events, after a
+synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; the number of
+kernels in the cache. Random-init full-size models, fp32 weights under bf16 autocast, VGGT on the lean path.
+
+Usage, from the repo root on the GPU machine::
+
+    python benchmarks/cold_start.py --out $OUT/cold_start.json --models vggt pi3 da3-giant --frames 100 150 \\
+        --profile .upstream/seed-profiles/{model}.json --upstream-path .upstream
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from contextlib import nullcontext
+from pathlib import Path
+
+
+def child(args) -> dict:
+    sys.path[:0] = [str(Path(p).resolve()) for p in args.upstream_path]
+    import torch
+
+    import saf3r_adapters as saf3r
+    from saf3r_adapters.inference import resolve_profile
+
+    device = torch.device("cuda")
+    adapter = saf3r.get_registry().adapter_for_model_name(args.model)
+    torch.manual_seed(0)
+    model = adapter.build(args.model, "random", device=device).eval()
+    if adapter.name == "vggt":
+        from saf3r_vggt.lean import lean
+
+        lean(model, dtype=torch.bfloat16)
+    profile = resolve_profile(args.profile.format(model=args.model), model, adapter)
+    with torch.device(device):
+        inputs, kwargs = adapter.example_inputs(model, args.child_frames, adapter.reference_image_hw[args.model])
+    record = {"model": args.model, "frames": args.child_frames}
+
+    def forward():
+        torch.cuda.synchronize()
+        start, end = torch.cuda.Event(enable_timing=True), torch.cuda.Event(enable_timing=True)
+        host = time.perf_counter()
+        with torch.inference_mode(), torch.autocast("cuda", dtype=torch.bfloat16):
+            start.record()
+            model(*inputs, **kwargs)
+            end.record()
+        torch.cuda.synchronize()
+        # Host time too: compilation happens on the host while the GPU waits, and events measure it as well.
+        return {"event_s": start.elapsed_time(end) / 1e3, "host_s": time.perf_counter() - host}
+
+    for label in ("saf3r", "dense"):
+        handle = saf3r.patch(model, profile, adapter=adapter) if label == "saf3r" else nullcontext()
+        with handle:
+            first, second = forward(), forward()
+        record[label] = {"first": first, "second": second, "first_over_second": first["host_s"] / second["host_s"]}
+    record["card"] = torch.cuda.get_device_name(device)
+    return record
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", type=Path)
+    parser.add_argument("--models", nargs="+", default=["vggt"])
+    parser.add_argument("--frames", nargs=2, type=int, default=[100, 150], metavar=("S_EMPTY", "S_WARM"))
+    parser.add_argument("--profile", default=".upstream/seed-profiles/{model}.json")
+    parser.add_argument("--upstream-path", nargs="*", default=[])
+    parser.add_argument("--model", help=argparse.SUPPRESS)
+    parser.add_argument("--child-frames", type=int, help=argparse.SUPPRESS)
+    args = parser.parse_args(argv)
+    if args.model:
+        print(json.dumps(child(args)), flush=True)
+        return 0
+    results = {"argv": sys.argv[1:], "env": {"PYTORCH_CUDA_ALLOC_CONF": os.environ.get("PYTORCH_CUDA_ALLOC_CONF")},
+               "models": {}}
+    for model in args.models:
+        cache = tempfile.mkdtemp(prefix=f"triton-cache-{model}-")
+        env = {**os.environ, "TRITON_CACHE_DIR": cache}
+        runs = {}
+        for name, frames in (("empty_cache", args.frames[0]), ("warm_cache_new_s", args.frames[1])):
+            started = time.perf_counter()
+            proc = subprocess.run([sys.executable, __file__, "--model", model, "--child-frames", str(frames),
+                                   "--profile", args.profile, "--upstream-path", *args.upstream_path],
+                                  env=env, capture_output=True, text=True)
+            if proc.returncode != 0:
+                runs[name] = {"error": proc.stderr.strip().splitlines()[-1] if proc.stderr.strip() else "failed"}
+                print(proc.stderr[-3000:], file=sys.stderr)
+                break
+            runs[name] = json.loads(proc.stdout.strip().splitlines()[-1])
+            runs[name]["process_s"] = time.perf_counter() - started
+            runs[name]["cached_kernels"] = sum(1 for p in Path(cache).rglob("*.cubin"))
+        if "saf3r" in runs.get("empty_cache", {}):
+            first = runs["empty_cache"]["saf3r"]
+            runs["compile_overhead_s"] = first["first"]["host_s"] - first["second"]["host_s"]
+        results["models"][model] = runs
+        print(json.dumps({model: runs}), flush=True)
+        if args.out:
+            args.out.write_text(json.dumps(results, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
