@@ -103,17 +103,20 @@ class PatchHandle:
         self.last_anchor = index
 
     def _attend_fn(self, plan: LayerPlan, site):
+        reads_index = any(spec.needs_dino_index for spec in plan.specs)
         last_index_layer = site.layer == self._last_index_layer
 
-        def attend(q, k, v):
+        def attend(q, k, v, heads: slice = slice(None)):
             context = self._require_context()
             try:
-                out = run_layer(plan, q, k, v, context, self.backend)
+                out = run_layer(plan, q, k, v, context, self.backend, heads=heads)
             except ValueError as exc:
                 raise Saf3rError(f"{site.path} (global layer {site.layer}): {exc}") from None
-            if last_index_layer:
-                context.release()
+            if reads_index and heads.stop in (None, plan.num_heads):  # the layer's last head chunk has run
+                context.release() if last_index_layer else context.park()
             return out
+
+        attend.takes_head_chunks = True
         return attend
 
     # ---- removal ----------------------------------------------------------------------------------------------

@@ -347,6 +347,20 @@ class AdapterContract:
                 if ref.is_floating_point() and torch.isfinite(ref).all():
                     assert torch.isfinite(out[key]).all(), f"{key}: non-finite values under {profile.counts()}"
 
+    def test_head_chunked_attention_matches_the_whole_layer(self, saf3r_case: PreparedCase, monkeypatch):
+        """saf3r's forwards prepare q/k and attend a chunk of heads at a time on long inputs; forcing one head
+        per chunk on this tiny input must give the outputs of the whole-layer pass, dense and sparse."""
+        from . import attention
+
+        for profile in ["dense", *saf3r_case.mixed_profiles()]:
+            outputs = []
+            for chunk_bytes in (1 << 62, 1):
+                monkeypatch.setattr(attention, "HEAD_CHUNK_BYTES", chunk_bytes)
+                with saf3r_case.patch(profile):
+                    outputs.append(saf3r_case.run(saf3r_case.inputs))
+            change = relative_change(outputs[1], outputs[0])
+            assert max(change.values()) <= 1e-5, f"one head per chunk changed {change} ({profile})"
+
     def test_dino_tap(self, saf3r_case: PreparedCase):
         model, adapter = saf3r_case.model, saf3r_case.adapter
         tap = adapter.dino_tap(model)

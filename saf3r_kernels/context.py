@@ -13,19 +13,38 @@ class KernelContext:
 
     ``dino_features``: ``[B, S, P, C]`` patch features from the adapter's DINO tap, in global-block frame order,
     or None when the model's DINO tap did not fire (then ``dino_topk`` heads with ``source="dino"`` fail loudly).
-    Per-input index tensors (DINO Top-K) are cached here; the patch drops them (:meth:`release`) after the last
-    layer that reads them, and with the context, i.e. on the next input.
+    Per-input index tensors (DINO Top-K) are cached here. Between the layers that read them the patch parks the
+    large ones in pinned host memory (:meth:`park`; the next :meth:`cached` brings them back), so they do not add
+    to the peak of the frame blocks in between; it drops them (:meth:`release`) after the last such layer.
     """
+
+    PARK_MIN_BYTES = 64 << 20
+    """Tensors smaller than this stay on the device: parking them would cost more time than the memory is worth."""
 
     def __init__(self, layout: TokenLayout, dino_features: torch.Tensor | None = None):
         self.layout = layout
         self.dino_features = dino_features
         self._cache: dict[Hashable, object] = {}
+        self._parked: dict[Hashable, torch.device] = {}
 
     def cached(self, key: Hashable, build: Callable[[], object]):
         if key not in self._cache:
             self._cache[key] = build()
+        elif key in self._parked:
+            device = self._parked.pop(key)
+            self._cache[key] = self._cache[key].to(device, non_blocking=True)
         return self._cache[key]
+
+    def park(self) -> None:
+        """Move the cached device tensors of at least :attr:`PARK_MIN_BYTES` to pinned host memory (copies
+        ordered on the current stream, so the device memory is reused only after they finished)."""
+        for key, value in self._cache.items():
+            if (key not in self._parked and isinstance(value, torch.Tensor) and value.device.type == "cuda"
+                    and value.numel() * value.element_size() >= self.PARK_MIN_BYTES):
+                host = torch.empty(value.shape, dtype=value.dtype, pin_memory=True)
+                host.copy_(value, non_blocking=True)
+                self._parked[key] = value.device
+                self._cache[key] = host
 
     def has(self, key: Hashable) -> bool:
         return key in self._cache
@@ -33,3 +52,4 @@ class KernelContext:
     def release(self) -> None:
         """Drop the cached indices (their memory goes back to the allocator once no kernel holds them)."""
         self._cache.clear()
+        self._parked.clear()

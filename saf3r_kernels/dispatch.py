@@ -47,10 +47,20 @@ class LayerPlan:
         for head, spec in enumerate(self.specs):
             by_spec.setdefault(spec, []).append(head)
         self.groups = tuple(HeadGroup(spec, tuple(heads)) for spec, heads in by_spec.items())
+        self._sub: dict[tuple, LayerPlan] = {}
 
     @property
     def num_heads(self) -> int:
         return len(self.specs)
+
+    def heads(self, heads: slice) -> "LayerPlan":
+        """The plan of the heads ``heads`` (a slice of this layer's heads), cached."""
+        if heads == slice(None) or heads.indices(self.num_heads) == (0, self.num_heads, 1):
+            return self
+        key = heads.indices(self.num_heads)
+        if key not in self._sub:
+            self._sub[key] = LayerPlan(self.specs[heads])
+        return self._sub[key]
 
     @property
     def is_dense(self) -> bool:
@@ -73,19 +83,22 @@ def implementation(kind: str, tensor: torch.Tensor, backend: str) -> KernelFn:
 
 
 def run_layer(plan: LayerPlan, q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, ctx: KernelContext,
-              backend: str = "auto") -> torch.Tensor:
-    """Attention output of one global layer.
+              backend: str = "auto", heads: slice = slice(None)) -> torch.Tensor:
+    """Attention output of one global layer, or of the chunk ``heads`` of its heads.
 
     Args:
-        q, k, v: ``[B, H, N, D]`` after the model's own q/k norm and RoPE.
+        q, k, v: ``[B, H, N, D]`` after the model's own q/k norm and RoPE; H = the number of heads in ``heads``.
+        heads: which of the layer's heads q, k, v hold (default: all); attention forwards that prepare q and k a
+            chunk of heads at a time (see ``saf3r_adapters.attention``) call this once per chunk, in head order.
     Returns:
-        ``[B, H, N, D]`` in v's dtype, head h computed by ``plan.specs[h]``.
+        ``[B, H, N, D]`` in v's dtype, head h computed by ``plan.specs[heads][h]``.
 
     An all-dense plan calls SDPA exactly as the upstream attention does (bitwise the same output). Otherwise each
     group runs on views of q/k/v, one run of consecutive heads at a time, with q and k cast to v's dtype per run:
     under autocast, LayerNorm q/k norms return fp32, and a run-sized cast (instead of SDPA's whole-tensor one) keeps
     the peak memory below the dense layer's.
     """
+    plan = plan.heads(heads)
     if q.shape[1] != plan.num_heads:
         raise ValueError(f"layer plan has {plan.num_heads} heads, the attention input has {q.shape[1]}")
     if q.shape[2] != ctx.layout.num_tokens:

@@ -62,7 +62,12 @@ def _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, 
     return acc, m_new, l_i
 
 
-@triton.jit
+# Integer arguments that change with the frame count are not specialized (Triton would otherwise compile a variant
+# per divisibility-by-16 pattern of them, i.e. a new compile at many new S).
+_S_DEPENDENT = ["stride_qb", "stride_qh", "stride_kb", "stride_kh", "stride_vb", "stride_vh", "stride_ob", "stride_oh"]
+
+
+@triton.jit(do_not_specialize=[*_S_DEPENDENT, "num_extra", "num_tiles"])
 def _tile_attention_kernel(
     Q, K, V, O,
     stride_qb, stride_qh, stride_qn, stride_kb, stride_kh, stride_kn,
@@ -154,7 +159,7 @@ def tile_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torch
     )
 
 
-@triton.jit
+@triton.jit(do_not_specialize=[*_S_DEPENDENT, "stride_ib", "stride_iq", "num_extra", "keys_per_query"])
 def _query_attention_kernel(
     Q, K, V, O, Index,
     stride_qb, stride_qh, stride_qn, stride_kb, stride_kh, stride_kn,
@@ -249,7 +254,7 @@ def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torc
     )
 
 
-@triton.jit
+@triton.jit(do_not_specialize=["stride_qb", "stride_kb", "stride_ob", "stride_on", "num_queries"])
 def _per_frame_topk_kernel(
     Qf, Kf, Out,
     stride_qb, stride_qn, stride_kb, stride_kn, stride_ob, stride_on, stride_of,

@@ -41,8 +41,8 @@ def test_the_per_input_index_is_released_after_the_last_layer_that_reads_it(toy_
     cache_sizes = []
     real_run_layer = patching.run_layer
 
-    def spy(plan, q, k, v, ctx, backend):
-        out = real_run_layer(plan, q, k, v, ctx, backend)
+    def spy(plan, q, k, v, ctx, backend, **chunk):
+        out = real_run_layer(plan, q, k, v, ctx, backend, **chunk)
         cache_sizes.append(len(ctx._cache))
         return out
 

@@ -161,12 +161,13 @@ def _under_upstream_sdpa_backends(attend: Attend) -> Attend:
     does."""
     from torch.nn.attention import SDPBackend, sdpa_kernel
 
-    def attend_like_upstream(q, k, v):
+    def attend_like_upstream(q, k, v, **chunk):
         if q.dtype == torch.bfloat16:
             backends = [SDPBackend.FLASH_ATTENTION, SDPBackend.EFFICIENT_ATTENTION, SDPBackend.MATH]
         else:
             backends = [SDPBackend.MATH, SDPBackend.EFFICIENT_ATTENTION]
         with sdpa_kernel(backends):
-            return attend(q, k, v)
+            return attend(q, k, v, **chunk)
 
+    attend_like_upstream.takes_head_chunks = getattr(attend, "takes_head_chunks", False)
     return attend_like_upstream
