@@ -11,9 +11,9 @@ A calibration directory is one of:
   images in ``images.txt`` order, without the views the benchmark filters as known-bad (``ETH3D_FILTER_KEYS``);
 - an **ETH3D root**: a folder of such scenes, in the benchmark's scene order (other scene folders after, sorted).
 
-Each scene is sampled uniformly to at most ``max_frames`` frames (first and last kept), as the original SAF3R
-profiler does, then preprocessed with the model's own preprocessing, the adapter's
-``preprocess(model, image_paths, resolution) -> (args, kwargs)``.
+Each scene is sampled uniformly to at most ``max_frames`` frames as the original SAF3R profiler does
+(``np.linspace(0, n - 1, max_frames).astype(int)``: first and last kept, positions rounded down), then preprocessed
+with the model's own preprocessing, the adapter's ``preprocess(model, image_paths, resolution) -> (args, kwargs)``.
 """
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Sequence
 
-from .datasets import ETH3D_FILTER_KEYS, ETH3D_SCENES, parse_colmap_images
+from .datasets import ETH3D_FILTER_KEYS, ETH3D_SCENES, parse_colmap_images, uniform_frame_indices
 from .errors import Saf3rError
 
 IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".bmp", ".webp")
@@ -46,15 +46,9 @@ def list_images(folder: str | Path) -> list[Path]:
 
 
 def uniform_sample(items: Sequence, max_count: int | None) -> list:
-    """At most ``max_count`` items evenly spread over ``items`` (first and last kept, order kept)."""
-    n = len(items)
-    if max_count is None or n <= max_count:
-        return list(items)
-    if max_count < 1:
-        raise Saf3rError(f"max frame count must be >= 1, got {max_count}")
-    if max_count == 1:
-        return [items[0]]
-    return [items[round(i * (n - 1) / (max_count - 1))] for i in range(max_count)]
+    """At most ``max_count`` items evenly spread over ``items``, order kept: the frames
+    :func:`~saf3r_adapters.datasets.uniform_frame_indices` keeps (the original SAF3R rule)."""
+    return [items[i] for i in uniform_frame_indices(len(items), max_count)]
 
 
 def is_eth3d_scene(path: str | Path) -> bool:

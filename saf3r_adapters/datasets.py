@@ -33,7 +33,7 @@ Layouts (``ROOT`` is ``saf3r eval --root``):
   Poses are made relative to the first valid frame, as there.
 
 Frames: a scene with more than ``max_frames`` frames keeps ``max_frames`` spread uniformly
-(``np.linspace(0, N - 1, max_frames).astype(int)``, SAF3R's ``sample_mode: uniform``).
+(:func:`uniform_frame_indices`: ``np.linspace(0, N - 1, max_frames).astype(int)``, SAF3R's ``sample_mode: uniform``).
 
 Scoring (:func:`evaluate_scene`):
 
@@ -150,10 +150,21 @@ def load_scenes(dataset: str, root: str | Path, scenes: list[str] | None = None,
     return [_subsample(scene, max_frames) for scene in found]
 
 
+def uniform_frame_indices(num_frames: int, max_frames: int | None) -> list[int]:
+    """The frames a scene of ``num_frames`` keeps under SAF3R's ``sample_mode: uniform``: all of them if there are
+    at most ``max_frames``, else ``np.linspace(0, num_frames - 1, max_frames).astype(int)`` (first and last kept,
+    positions rounded down). The one frame-sampling rule of saf3r: evaluation scenes and calibration scenes use it."""
+    if max_frames is None or num_frames <= max_frames:
+        return list(range(num_frames))
+    if max_frames < 1:
+        raise Saf3rError(f"max frame count must be >= 1, got {max_frames}")
+    return np.linspace(0, num_frames - 1, max_frames).astype(int).tolist()
+
+
 def _subsample(scene: Scene, max_frames: int) -> Scene:
     if len(scene) <= max_frames:
         return scene
-    keep = np.linspace(0, len(scene) - 1, max_frames).astype(int)
+    keep = np.asarray(uniform_frame_indices(len(scene), max_frames))
     masks = scene.valid_mask
     return Scene(scene.dataset, scene.name, [scene.image_paths[i] for i in keep], scene.cam_from_world[keep],
                  None if scene.intrinsics is None else scene.intrinsics[keep],

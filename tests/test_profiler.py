@@ -15,6 +15,7 @@ from saf3r_adapters import Profile, Saf3rError, patch, profile_model
 from saf3r_adapters.calibration import (CalibrationScene, eth3d_scene_images, find_scenes, list_images,
                                         load_calibration, scene_inputs, uniform_sample)
 from saf3r_adapters.cli import main as cli_main
+from saf3r_adapters.datasets import uniform_frame_indices
 from saf3r_adapters.profiler import (HeadSearch, baseline_stride, default_candidates, layout_from_dict,
                                      profile_qkv)
 from saf3r_kernels import (AnchorFrame, Dense, DinoTopK, KernelContext, LayerPlan, QProbeTopK, Stride,
@@ -213,15 +214,24 @@ def write_images(folder: Path, count: int, size=(64, 48), start=0):
     return folder
 
 
-def test_uniform_sample_and_image_folders(tmp_path):
+def test_uniform_sample_is_the_original_linspace_floor_rule_and_image_folders(tmp_path):
     assert uniform_sample(list(range(10)), 4) == [0, 3, 6, 9]
     assert uniform_sample(list(range(3)), 8) == [0, 1, 2]
     assert uniform_sample(list(range(5)), 1) == [0]
-    folder = write_images(tmp_path / "scene", 5)
+    # 7 frames -> 5: positions 0, 1.5, 3, 4.5, 6 are rounded down (rounding would give 0, 2, 3, 4, 6).
+    assert uniform_sample(list(range(7)), 5) == [0, 1, 3, 4, 6]
+    # The case: 200 frames at --frames 128; rounding to nearest picked 63 other frames.
+    picked = uniform_sample(list(range(200)), 128)
+    assert picked[:4] == [0, 1, 3, 4] and picked[-1] == 199 and len(set(picked)) == 128
+    assert sum(p != round(i * 199 / 127) for i, p in enumerate(picked)) == 63
+    # One rule: the evaluation datasets keep the same frames.
+    assert uniform_frame_indices(200, 128) == picked and uniform_frame_indices(5, 8) == list(range(5))
+    with pytest.raises(Saf3rError, match=">= 1"):
+        uniform_sample(list(range(5)), 0)
+    folder = write_images(tmp_path / "scene", 7)
     (folder / "notes.txt").write_text("not an image")
-    assert [p.name for p in list_images(folder)] == [f"{i:03d}.png" for i in range(5)]
-    assert find_scenes([folder], max_frames=3) == [("scene", [folder / "000.png", folder / "002.png",
-                                                              folder / "004.png"])]
+    assert [p.name for p in list_images(folder)] == [f"{i:03d}.png" for i in range(7)]
+    assert find_scenes([folder], max_frames=5) == [("scene", [folder / f"00{i}.png" for i in (0, 1, 3, 4, 6)])]
     with pytest.raises(Saf3rError, match="does not exist"):
         find_scenes([tmp_path / "missing"])
     (tmp_path / "empty").mkdir()
