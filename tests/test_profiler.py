@@ -99,13 +99,12 @@ def test_recorded_nmse_is_the_definition_and_head_chunking_does_not_change_it():
         search.score(0, q, k, v, dense, KernelContext(layout))
         results.append(search.mean_nmse()[0])
     assert torch.allclose(results[0], results[1], rtol=1e-6, atol=1e-12)
-    search_specs = search.candidates
-    for c, spec in enumerate(search_specs):
+    for c, spec in enumerate(search.candidates):
+        # As inference runs the layer: one group, one context (the q·k source takes head 0's index for all heads).
+        out = run_layer(LayerPlan([spec] * 3), q, k, v, KernelContext(layout))
         for h in range(3):
-            # Each head scored alone, with its own context (the q·k source takes its index from that head).
-            out = run_layer(LayerPlan([spec]), q[:, h:h + 1], k[:, h:h + 1], v[:, h:h + 1], KernelContext(layout))
             ref = dense[:, h:h + 1]
-            expected = float((out - ref).square().sum() / ref.square().sum())
+            expected = float((out[:, h:h + 1] - ref).square().sum() / ref.square().sum())
             assert math.isclose(float(results[0][h, c]), expected, rel_tol=1e-5)
 
 

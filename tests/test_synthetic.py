@@ -115,7 +115,7 @@ def test_profiler_assigns_planted_families_within_budget(mixed):
 def test_profiler_keeps_the_budget_at_other_sparsities(one_of_each, sparsity):
     prof = profile_planted([one_of_each], sparsity=sparsity)
     assert prof.sparsity(one_of_each.layout, 64) >= sparsity
-    costs = {c["name"]: c["cost"] for c in prof.search["candidates"]}
+    costs = {c["name"]: c["flops"] for c in prof.search["candidates"]}
     assert max(costs.values()) == costs[prof.search["baseline"]] <= 1 - sparsity + 1e-6
 
 
