@@ -16,10 +16,11 @@ from saf3r_adapters.calibration import (CalibrationScene, eth3d_scene_images, fi
                                         load_calibration, scene_inputs, uniform_sample)
 from saf3r_adapters.cli import main as cli_main
 from saf3r_adapters.datasets import uniform_frame_indices
-from saf3r_adapters.profiler import (HeadSearch, baseline_stride, default_candidates, layout_from_dict,
-                                     profile_qkv)
-from saf3r_kernels import (AnchorFrame, Dense, DinoTopK, KernelContext, LayerPlan, QProbeTopK, Stride,
-                           TokenLayout, run_layer)
+from saf3r_adapters.profiler import (TIE_ATOL, TIE_RTOL, HeadSearch, baseline_stride, default_candidates,
+                                     layout_from_dict, profile_qkv, select_head)
+from saf3r_adapters.synthetic import planted_scene
+from saf3r_kernels import (AnchorFrame, Dense, DinoTopK, KernelContext, KernelSpec, LayerPlan, QProbeTopK,
+                           Stride, TokenLayout, run_layer)
 from toy_adapter import ToyAdapter
 
 KITCHEN = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "kitchen"
@@ -106,6 +107,79 @@ def test_recorded_nmse_is_the_definition_and_head_chunking_does_not_change_it():
             ref = dense[:, h:h + 1]
             expected = float((out[:, h:h + 1] - ref).square().sum() / ref.square().sum())
             assert math.isclose(float(results[0][h, c]), expected, rel_tol=1e-5)
+
+
+# ---- the tie rule ----------------------------------------------------------------------------------------------
+def test_tie_rule_takes_the_cheapest_within_tolerance_and_says_why():
+    costs = [1.0, 3.0]
+    # The planted anchor-type head: both near exact, q-probe at 3x the cost is "better" by noise.
+    assert select_head([4.5e-6, 4.2e-6], costs, [0, 1]) == (0, "near_exact", 1)
+    # Within TIE_RTOL of the best: a tie, the cheaper kernel wins; beyond it the better one wins clearly.
+    assert select_head([1.05e-3, 1.0e-3], costs, [0, 1]) == (0, "tie", 1)
+    assert select_head([1.2e-3, 1.0e-3], costs, [0, 1]) == (1, "clear", 1)
+    assert select_head([1e-2, 1e-3], costs, [0, 1]) == (1, "clear", 1)
+    assert select_head([1e-2, 1e-3], costs, [0]) == (0, "clear", 0)  # only allowed candidates count
+    assert TIE_RTOL == 0.1 and TIE_ATOL == 1e-5
+
+
+def planted_nmse_search(values: dict[KernelSpec, list[float]], layout: TokenLayout) -> HeadSearch:
+    """A search over one layer whose mean NMSE per head and candidate is ``values`` (planted, no scoring)."""
+    specs = list(values)
+    search = HeadSearch(1, len(values[specs[0]]), 64, 0.85, candidates=specs, layout=layout)
+    for c, spec in enumerate(search.candidates):
+        search._nmse_sum[0, :, c] = torch.tensor(values.get(spec, [1.0] * search.num_heads), dtype=torch.float64)
+    search._count[:] = 1
+    return search
+
+
+def test_planted_anchor_head_near_tie_goes_to_anchor_frame_and_the_record_says_why():
+    layout = TokenLayout(32, (37, 37), special_before=5)
+    anchor, qprobe = AnchorFrame(), QProbeTopK(stride=14)
+    assert 2.9 < qprobe.flops(layout, 64) / anchor.flops(layout, 64) < 3.1
+    # head 0: the issue's anchor-type head (4.5e-6 vs 4.2e-6); head 1: q-probe wins clearly.
+    search = planted_nmse_search({anchor: [4.5e-6, 3e-3], qprobe: [4.2e-6, 1e-4]}, layout)
+    prof = search.to_profile("toy", "toy", {"description": "planted"}, made_by="test")
+    assert prof.layers[0][0] == anchor and prof.layers[0][1] == qprobe
+    choice = prof.search["choice"]
+    assert choice["reason"] == [["near_exact", "clear"]]
+    assert choice["best"] == [["qprobe_topk-s14", "qprobe_topk-s14"]] and choice["best_nmse"] == [[4.2e-6, 1e-4]]
+    costs = {c["name"]: c["flops"] for c in prof.search["candidates"]}
+    assert choice["cost"] == [[costs["anchor_frame"], costs["qprobe_topk-s14"]]]
+    assert prof.search["nmse"]["chosen"] == [[4.5e-6, 1e-4]]
+
+
+# ---- shared indices: scored as they run ---------------------------------------------------------------------------
+def inference_nmse(profile, scene, backend="reference") -> list[list[float]]:
+    """Per-head NMSE of ``profile`` run as patch() runs it: one context for the whole forward, layers in order."""
+    ctx = KernelContext(scene.layout, scene.dino_features)
+    rows = []
+    for (q, k, v), specs in zip(scene.layers, profile.layers):
+        dense = run_layer(LayerPlan([Dense()] * len(specs)), q, k, v, ctx, backend)
+        out = run_layer(LayerPlan(specs), q, k, v, ctx, backend)
+        rows.append(((out - dense).square().sum(dim=(0, 2, 3)) / dense.square().sum(dim=(0, 2, 3))).tolist())
+    return rows
+
+
+@pytest.mark.parametrize("owner", [(0, 0), (0, 1), (1, 0)])
+def test_qk_dino_heads_get_at_inference_the_index_they_were_scored_with(owner):
+    types = [["correspondence", "anchor", "correspondence"], ["correspondence", "vertical", "correspondence"]]
+    scene = planted_scene(types, num_frames=8, grid=(6, 6), gap=12.0, qk_noise=1.0, seed=3)
+    prof = profile_qkv([scene.as_profiler_scene()], 2, 3, 64, sparsity=0.75, dino_sources=("qk",),
+                       backend="reference", qk_index_owner=owner)
+    qk_heads = [(l, h) for l, heads in enumerate(prof.layers) for h, spec in enumerate(heads)
+                if isinstance(spec, DinoTopK)]
+    record = prof.search["qk_index"]
+    assert record["owner"] == list(owner)
+    if qk_heads:  # the owner runs the group, so it is the first q·k DINO head of the forward
+        assert min(qk_heads) == owner and record["topk_used"] == [prof.layers[owner[0]][owner[1]].topk]
+        assert prof.search["choice"]["reason"][owner[0]][owner[1]] == "qk_index_owner"
+    # Not a candidate before the owner (its index would come from another head).
+    before = prof.search["nmse"]["candidates"]["dino_topk-qk"]
+    assert all(before[l][h] is None for l in range(2) for h in range(3) if (l, h) < owner)
+    for recorded, actual in zip(prof.search["nmse"]["chosen"], inference_nmse(prof, scene)):
+        assert recorded == pytest.approx(actual, rel=1e-4, abs=1e-9)
+    if owner == (0, 0):
+        assert len(qk_heads) >= 3  # the correspondence heads share head 0's index
 
 
 def test_candidates_over_the_budget_are_dropped_and_recorded():
