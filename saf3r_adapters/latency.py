@@ -44,7 +44,7 @@ from typing import Any, Sequence
 import torch
 
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelContext, KernelSpec, LayerPlan,
-                           OwnFrame, QProbeTopK, Stride, TokenLayout, run_layer)
+                           OwnFrame, QProbeTopK, Stride, TokenLayout, run_layer, spec_from_dict)
 
 from .errors import Saf3rError
 
@@ -128,12 +128,10 @@ class LatencyTable:
         if spec.label in self.entries:
             return self.entries[spec.label]
         variant, param = variant_key(spec)
-        from saf3r_kernels import spec_from_dict
-
-        same = [(variant_key(spec_from_dict(e.spec))[1], e) for e in self.entries.values()
-                if variant_key(spec_from_dict(e.spec))[0] == variant]
+        keys = [(variant_key(spec_from_dict(e.spec)), e) for e in self.entries.values()]
+        same = [(key[1], e) for key, e in keys if key[0] == variant]
         if not same:
-            known = sorted({variant_key(spec_from_dict(e.spec))[0] for e in self.entries.values()})
+            known = sorted({key[0] for key, _ in keys})
             raise Saf3rError(f"latency table for {self.device}: no entry for kernel {spec.label} (variant "
                              f"{variant!r}; measured: {', '.join(known)})")
         if param is None:

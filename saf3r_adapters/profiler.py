@@ -590,9 +590,10 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
         autocast_dtype: run the forward under ``torch.autocast`` with this dtype (as inference would), e.g.
             ``torch.bfloat16`` on CUDA; None runs in the model's own precision.
         description: what the calibration set is, recorded in the profile.
-        chunk_bytes, time_candidates, budget, latency, qk_index_owner: see :class:`HeadSearch`; for
-            ``budget="time"`` without ``latency`` the device's table is found or measured
-            (:func:`saf3r_adapters.latency.latency_table`).
+        chunk_bytes, time_candidates, budget, latency, qk_index_owner: see :class:`HeadSearch`. Without
+            ``latency`` the device's table is looked up (:func:`saf3r_adapters.latency.latency_table`): measured
+            now if there is none and ``budget="time"``; with ``"flops"`` only used, if found, for the record's
+            time estimates.
     Returns:
         A :class:`Profile` whose heads use the chosen kernels; ``profile.search`` records the calibration set, the
         target and achieved sparsity, the metric, the per-head NMSE of the chosen and baseline kernels (and of every
@@ -608,10 +609,10 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
     num_heads, head_dim = sites[0].num_heads, sites[0].head_dim
     dino_sources = ("dino", "qk") if adapter.dino_tap(model) is not None else ("qk",)
     device = next(model.parameters()).device
-    if budget == "time" and latency is None:
+    if latency is None:  # the time budget needs a table (measured now if there is none); flops reports one if any
         from .latency import latency_table
 
-        latency = latency_table(device, backend=backend)
+        latency = latency_table(device, measure=budget == "time", backend=backend)
     search = HeadSearch(len(sites), num_heads, head_dim, sparsity, candidates, dino_sources, layout,
                         backend, chunk_bytes, time_candidates, budget, latency, qk_index_owner)
     dense = uniform_profile(model, "dense", adapter=adapter)

@@ -134,6 +134,7 @@ def report(profile, layout, layout_source: str) -> str:
             f"search: target sparsity {search.get('sparsity_target')}, baseline {search.get('baseline')}, "
             f"{search.get('metric', 'nmse')}",
             f"calibration: {(search.get('calibration') or {}).get('description', '?')}",
+            *cost_lines(search),
             "",
             "per-head NMSE, chosen / baseline:",
             _table([[f"{c:.2g}/{b:.2g}" for c, b in zip(ch, ba)] for ch, ba in zip(nmse["chosen"], nmse["baseline"])],
@@ -144,6 +145,30 @@ def report(profile, layout, layout_source: str) -> str:
         for layer, (ch, ba) in enumerate(zip(nmse["chosen"], nmse["baseline"])):
             lines.append(f"  {layer:>3}  {sum(ch) / len(ch):.3g} / {sum(ba) / len(ba):.3g}")
     return "\n".join(lines)
+
+
+def cost_lines(search) -> list[str]:
+    """The search's budget, both costs of the profile and of the baseline (FLOPs; estimated time where a latency
+    table was available) and how many heads were chosen for which reason."""
+    import collections
+
+    cost = search.get("cost")
+    if not cost:
+        return []
+    unit = "of dense at the calibration layout"
+    lines = [f"budget: {search.get('budget', 'flops')}; FLOPs {cost['flops']['profile']:.4g} {unit} "
+             f"(baseline {cost['flops']['baseline']:.4g})"]
+    timing = cost.get("time")
+    if timing:
+        lines.append(f"estimated time {timing['profile']:.4g} {unit} (baseline {timing['baseline']:.4g}; DINO index "
+                     f"builds {timing['index_builds']:.4g}), latency table {timing['latency_table']}")
+    else:
+        lines.append("estimated time: none (no latency table was available when the profile was made)")
+    reasons = (search.get("choice") or {}).get("reason")
+    if reasons:
+        counts = collections.Counter(r for row in reasons for r in row)
+        lines.append("choices: " + ", ".join(f"{reason} {count}" for reason, count in sorted(counts.items())))
+    return lines
 
 
 def draw(profile, path) -> None:

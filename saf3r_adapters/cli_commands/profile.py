@@ -2,8 +2,8 @@
 from __future__ import annotations
 
 NAME = "profile"
-HELP = ("profile a model's global-attention heads on calibration images (per-head NMSE under the FLOP budget of "
-        "a uniform stride at the target sparsity) and write a saf3r profile")
+HELP = ("profile a model's global-attention heads on calibration images (per-head NMSE under the FLOP or measured-"
+        "time budget of a uniform stride at the target sparsity) and write a saf3r profile")
 
 DTYPES = {"fp32": "float32", "bf16": "bfloat16", "fp16": "float16"}
 
@@ -15,6 +15,12 @@ def add_arguments(parser) -> None:
     parser.add_argument("--calib", nargs="+", required=True, metavar="DIR",
                         help="calibration directories: image folders, ETH3D scenes or an ETH3D root")
     parser.add_argument("--sparsity", type=float, default=0.85, help="target sparsity (default: 0.85)")
+    parser.add_argument("--budget", choices=["flops", "time"], default="flops",
+                        help="what no head may exceed the uniform-stride baseline in: FLOPs, or run time estimated "
+                             "from the device's measured latency table (measured and cached on first use if saf3r "
+                             "ships none for the device) (default: flops)")
+    parser.add_argument("--latency-table", metavar="FILE", default=None,
+                        help="latency table to use instead of the device's (JSON from benchmarks/latency_table.py)")
     parser.add_argument("--frames", type=int, default=128,
                         help="at most this many frames per scene, sampled uniformly (default: 128)")
     parser.add_argument("--resolution", type=int, default=None,
@@ -34,6 +40,7 @@ def run(args) -> int:
 
     from saf3r_adapters.calibration import load_calibration
     from saf3r_adapters.errors import Saf3rError
+    from saf3r_adapters.latency import LatencyTable
     from saf3r_adapters.outputs import output_file
     from saf3r_adapters.profiler import profile_model
     from saf3r_adapters.registry import get_registry
@@ -47,14 +54,20 @@ def run(args) -> int:
         adapter = get_registry().adapter_for_model_name(args.model)
         model = adapter.build(args.model, args.weights, device)
         scenes = load_calibration(adapter, model, args.calib, args.frames, args.resolution)
+        latency = LatencyTable.load(args.latency_table) if args.latency_table else None
         profile = profile_model(model, scenes, sparsity=args.sparsity, adapter=adapter, progress=not args.no_progress,
-                                backend=args.backend, autocast_dtype=autocast, description=scenes.description)
+                                backend=args.backend, autocast_dtype=autocast, description=scenes.description,
+                                budget=args.budget, latency=latency)
         profile.provenance.update(weights=args.weights, device=str(device), dtype=dtype_name,
                                   command="saf3r profile")
         profile.save(temp)
     path = args.out
     search = profile.search
+    cost = search["cost"]
+    time_cost = (f", estimated time {cost['time']['profile']:.3f} of dense (baseline {cost['time']['baseline']:.3f})"
+                 if cost["time"] else ", no time estimate (no latency table for this device)")
     print(f"wrote {path}: {profile.model}, {profile.num_layers} global layers x {profile.num_heads} heads, "
           f"sparsity {search['sparsity']:.3f} (target {search['sparsity_target']}) on "
-          f"{search['layout']['num_frames']} frames")
+          f"{search['layout']['num_frames']} frames, {args.budget} budget: FLOPs {cost['flops']['profile']:.3f} of "
+          f"dense (baseline {cost['flops']['baseline']:.3f}){time_cost}")
     return 0

@@ -1,0 +1,137 @@
+"""Measured latency tables (saf3r_adapters.latency) and the profiler's time budget: a CPU table measured here,
+its estimates and lookup, where tables are found, the time-budgeted search and `saf3r profile --budget time`."""
+import dataclasses
+import json
+import math
+
+import pytest
+
+from saf3r_adapters import Profile
+from saf3r_adapters import latency as latency_module
+from saf3r_adapters.cli import main as cli_main
+from saf3r_adapters.errors import Saf3rError
+from saf3r_adapters.latency import LatencyTable, device_name, latency_table, measure_latency_table
+from saf3r_adapters.profiler import profile_qkv
+from saf3r_adapters.synthetic import planted_scene
+from saf3r_kernels import AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Stride, TokenLayout
+
+# One spec of every variant the default candidates use, so that a table of these prices every candidate.
+EVERY_VARIANT = [Stride(4), Stride(64), QProbeTopK(stride=8), DinoTopK(topk=4, source="qk"),
+                 DinoTopK(topk=4, source="dino"), AnchorFrame(), OwnFrame(), BroadcastAnchor()]
+
+
+@pytest.fixture(scope="module")
+def cpu_table():
+    return measure_latency_table("cpu", specs=EVERY_VARIANT, repeats=3)
+
+
+def test_a_cpu_table_is_measured_and_estimates_by_slowdown(cpu_table, tmp_path):
+    table = cpu_table
+    assert table.device == device_name("cpu") and table.device.startswith("cpu-")
+    assert set(table.entries) == {spec.label for spec in EVERY_VARIANT}
+    assert table.dense_s > 0 and table.measured["timer"] == "perf_counter"
+    layout = TokenLayout(16, (6, 6), special_before=2)
+    dense = Dense().flops(layout, 16)
+    for spec in EVERY_VARIANT:
+        entry = table.entry(spec)
+        assert entry.time_ratio > 0 and entry.first_call_s > 0
+        assert math.isclose(table.time_ratio(spec, layout, 16), entry.slowdown * spec.flops(layout, 16) / dense)
+    assert table.time_ratio(Dense(), layout, 16) == 1.0
+    # Unmeasured parameters take the nearest entry of the variant on a log scale; other flags are ignored.
+    assert table.entry(Stride(7)) is table.entries["stride-s4"]
+    assert table.entry(Stride(40, keep_anchor=False)) is table.entries["stride-s64"]
+    assert table.entry(DinoTopK(topk=16, source="qk")) is table.entries["dino_topk-qk"]
+    with pytest.raises(Saf3rError, match="no entry for kernel dino_topk-block-qk"):
+        table.entry(DinoTopK(mode="block", source="qk"))
+    # The per-input build belongs to dino_topk only.
+    assert table.build_heads(Stride(4)) == 0.0 and table.build_heads(DinoTopK(topk=4, source="qk")) >= 0.0
+    loaded = LatencyTable.load(table.save(tmp_path / "t.json"))
+    assert loaded.to_dict() == table.to_dict() and loaded.source == str(tmp_path / "t.json")
+    (tmp_path / "bad.json").write_text(json.dumps({"entries": {}}))
+    with pytest.raises(Saf3rError, match="not a saf3r latency table"):
+        LatencyTable.load(tmp_path / "bad.json")
+
+
+def test_tables_are_found_given_shipped_cached_or_measured_now(cpu_table, tmp_path, monkeypatch, capsys):
+    monkeypatch.setenv("SAF3R_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.setattr(latency_module, "SHIPPED_DIR", tmp_path / "shipped")
+    monkeypatch.setattr(latency_module, "table_specs", lambda: [Stride(4)])
+    name = f"latency-{device_name('cpu')}.json"
+    assert latency_table("cpu", measure=False) is None
+    measured = latency_table("cpu")  # none anywhere: measured now, one line on stderr, cached
+    assert f"no latency table for {device_name('cpu')}; measuring one now" in capsys.readouterr().err
+    assert set(measured.entries) == {"stride-s4"} and (tmp_path / "cache" / name).is_file()
+    assert latency_table("cpu", measure=False).source == str(tmp_path / "cache" / name)
+    cpu_table.save(tmp_path / "shipped" / name)  # a shipped table comes before the cache
+    assert latency_table("cpu").source == str(tmp_path / "shipped" / name)
+    assert latency_table("cpu", path=tmp_path / "cache" / name).source == str(tmp_path / "cache" / name)
+
+
+def planted():
+    types = [["correspondence", "anchor", "vertical", "scanning"], ["own_frame", "correspondence", "anchor",
+                                                                    "fixed_position"]]
+    return planted_scene(types, num_frames=8, grid=(6, 6), seed=2)
+
+
+def test_time_budget_keeps_every_head_and_the_total_within_the_baseline(cpu_table):
+    scene = planted()
+    prof = profile_qkv([scene.as_profiler_scene()], 2, 4, 64, sparsity=0.75, backend="reference", budget="time",
+                       latency=cpu_table)
+    search = prof.search
+    assert search["budget"] == "time"
+    times = {c["name"]: c["time"] for c in search["candidates"]}
+    budget = times[search["baseline"]]
+    assert all(t <= budget for t in times.values())
+    cost = search["cost"]["time"]
+    assert cost["profile"] <= cost["baseline"] == budget
+    heads = [spec for layer in prof.layers for spec in layer]
+    builds = {(s.source, s.topk): cpu_table.build_heads(s) for s in heads if isinstance(s, DinoTopK)}
+    total = sum(times[s.label] for s in heads) + sum(builds.values())
+    assert math.isclose(cost["profile"], total / len(heads), rel_tol=1e-4)
+    assert cost["index_builds"] == pytest.approx(sum(builds.values()) / len(heads), rel=1e-4)
+    assert search["choice"]["cost"] == [[times[s.label] for s in layer] for layer in prof.layers]
+    # Over the time budget: recorded, not scored.
+    assert all(label not in times for label in search["over_budget"])
+    # Both costs are reported.
+    assert search["cost"]["flops"]["profile"] == pytest.approx(1 - search["sparsity"], abs=1e-5)
+
+
+def test_time_budget_drops_index_groups_whose_build_exceeds_the_total(cpu_table):
+    """A DINO index whose per-input build costs more than the whole saving is not used, however good its heads."""
+    entries = {name: dataclasses.replace(e, build_heads=1e6 if e.spec["kind"] == "dino_topk" else 0.0)
+               for name, e in cpu_table.entries.items()}
+    costly = dataclasses.replace(cpu_table, entries=entries)
+    prof = profile_qkv([planted().as_profiler_scene()], 2, 4, 64, sparsity=0.75, backend="reference",
+                       budget="time", latency=costly)
+    assert not prof.uses(DinoTopK)
+    assert prof.search["cost"]["time"]["profile"] <= prof.search["cost"]["time"]["baseline"]
+    with pytest.raises(Saf3rError, match="needs a latency table"):
+        profile_qkv([planted().as_profiler_scene()], 2, 4, 64, budget="time")
+
+
+def test_cli_profile_budget_time_measures_on_the_cpu_and_inspect_shows_both_costs(toy_registry, tmp_path,
+                                                                                  monkeypatch, capsys):
+    from test_profiler import vggt_crop_preprocess, write_images
+    from toy_adapter import ToyAdapter
+
+    monkeypatch.setattr(ToyAdapter, "build", lambda self, name, weights, device="cpu": self.tiny(), raising=False)
+    monkeypatch.setattr(ToyAdapter, "preprocess", vggt_crop_preprocess, raising=False)
+    monkeypatch.setenv("SAF3R_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.setattr(latency_module, "SHIPPED_DIR", tmp_path / "shipped")
+    monkeypatch.setattr(latency_module, "table_specs", lambda: EVERY_VARIANT)
+    write_images(tmp_path / "a", 16, size=(64, 64))
+    out = tmp_path / "toy.yaml"
+    args = ["profile", "--model", "toy-tiny", "--calib", str(tmp_path / "a"), "--frames", "16", "--resolution",
+            "28", "--sparsity", "0.8", "--no-progress", "--budget", "time", "--out", str(out)]
+    assert cli_main(args) == 0
+    captured = capsys.readouterr()
+    assert "measuring one now" in captured.err and "time budget" in captured.out and "estimated time" in captured.out
+    search = Profile.load(out).search
+    assert search["budget"] == "time" and search["cost"]["time"]["profile"] <= search["cost"]["time"]["baseline"]
+    assert cli_main(["inspect", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "budget: time; FLOPs" in text and "estimated time" in text and "choices:" in text
+    # The cached table is used from then on, and --latency-table names one explicitly.
+    table = tmp_path / "cache" / f"latency-{device_name('cpu')}.json"
+    assert cli_main([*args[:-1], str(tmp_path / "again.yaml"), "--latency-table", str(table)]) == 0
+    assert "measuring" not in capsys.readouterr().err
