@@ -135,3 +135,18 @@ def test_cli_profile_budget_time_measures_on_the_cpu_and_inspect_shows_both_cost
     table = tmp_path / "cache" / f"latency-{device_name('cpu')}.json"
     assert cli_main([*args[:-1], str(tmp_path / "again.yaml"), "--latency-table", str(table)]) == 0
     assert "measuring" not in capsys.readouterr().err
+
+
+def test_the_latency_table_script_runs_end_to_end(tmp_path, monkeypatch, capsys):
+    import importlib.util
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parents[1] / "benchmarks" / "latency_table.py"
+    spec = importlib.util.spec_from_file_location("latency_table_script", script)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    monkeypatch.setattr(latency_module, "table_specs", lambda: [Stride(8), DinoTopK(topk=4, source="qk")])
+    assert module.main(["--out", str(tmp_path / "t.json"), "--device", "cpu", "--repeats", "2"]) == 0
+    err = capsys.readouterr().err
+    assert "latency stride-s8" in err and f"latency_tables/latency-{device_name('cpu')}.json" in err
+    assert set(LatencyTable.load(tmp_path / "t.json").entries) == {"stride-s8", "dino_topk-qk"}
