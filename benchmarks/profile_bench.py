@@ -29,6 +29,7 @@ from pathlib import Path
 
 import torch
 
+from saf3r_adapters.latency import latency_table
 from saf3r_adapters.profiler import layout_from_dict, profile_model, profile_qkv
 from saf3r_kernels import TokenLayout
 
@@ -71,7 +72,10 @@ def run_synthetic(args, device) -> dict:
                                             args.seed, seconds),
                            layers, VGGT_HEADS, VGGT_HEAD_DIM, sparsity=args.sparsity, adapter="vggt", model="vggt",
                            description=f"{scenes} synthetic VGGT-shaped scenes", backend=args.backend,
-                           time_candidates=args.time_candidates)
+                           time_candidates=args.time_candidates, budget=args.budget, latency=latency,
+                           progress=True)
+
+    latency = latency_table(device, measure=args.budget == "time", backend=args.backend)
 
     # Warm-up: one layer at the full size compiles and autotunes the Triton kernels (per process, once).
     start = time.perf_counter()
@@ -108,7 +112,7 @@ def run_model(args, device) -> dict:
     start = time.perf_counter()
     profile = profile_model(model, scenes, sparsity=args.sparsity, adapter=adapter, progress=True,
                             backend=args.backend, autocast_dtype=torch.bfloat16,
-                            time_candidates=args.time_candidates)
+                            time_candidates=args.time_candidates, budget=args.budget)
     synchronize()
     total = time.perf_counter() - start
     # The total includes compiling and autotuning the Triton kernels on their first call.
@@ -129,6 +133,8 @@ def main(argv=None) -> int:
     parser.add_argument("--image-hw", type=int, nargs=2, default=[518, 518], help="random images (model mode)")
     parser.add_argument("--resolution", type=int, default=None, help="preprocessing size for --calib")
     parser.add_argument("--sparsity", type=float, default=0.85)
+    parser.add_argument("--budget", default="flops", choices=["flops", "time"],
+                        help="the profiler's budget (time: the card's latency table, measured first if none)")
     parser.add_argument("--backend", default="auto", choices=["auto", "fast", "reference"])
     parser.add_argument("--no-time-candidates", dest="time_candidates", action="store_false",
                         help="do not synchronize around each candidate to time it")

@@ -117,15 +117,15 @@ def default_candidates(baseline: Stride, layout: TokenLayout, head_dim: int,
     specs += [DinoTopK(topk=k, source=source) for source in dino_sources for k in DINO_TOPK_VALUES
               if k <= layout.num_patches]
     specs += [AnchorFrame(), OwnFrame(), BroadcastAnchor()]
-    return within_budget(specs, budget, layout, head_dim)[0]
+    return within_budget(specs, budget, lambda spec: spec.flops(layout, head_dim))[0]
 
 
-def within_budget(specs: Iterable[KernelSpec], budget: float, layout: TokenLayout,
-                  head_dim: int) -> tuple[list[KernelSpec], list[KernelSpec]]:
-    """``(kept, dropped)``: distinct specs by cost ≤ ``budget`` FLOPs on ``layout``, order kept."""
+def within_budget(specs: Iterable[KernelSpec], budget: float,
+                  cost: Callable[[KernelSpec], float]) -> tuple[list[KernelSpec], list[KernelSpec]]:
+    """``(kept, dropped)``: the distinct specs by ``cost(spec) <= budget``, order kept."""
     kept, dropped = [], []
     for spec in dict.fromkeys(specs):
-        (kept if spec.flops(layout, head_dim) <= budget else dropped).append(spec)
+        (kept if cost(spec) <= budget else dropped).append(spec)
     return kept, dropped
 
 
@@ -210,11 +210,12 @@ class HeadSearch:
         for spec in specs:
             if not isinstance(spec, KernelSpec):
                 raise Saf3rError(f"profiler candidates must be kernel specs, got {spec!r}")
-        budget = self.cost(self.baseline)
-        kept, dropped = [], []
-        for spec in dict.fromkeys([self.baseline, *specs]):
-            (kept if self.cost(spec) <= budget else dropped).append(spec)
-        self.candidates, self.dropped = kept, dropped
+        self.candidates, self.dropped = within_budget([self.baseline, *specs], self.cost(self.baseline), self.cost)
+        # Per candidate, once: FLOP share, estimated time share (None without a table), per-input build.
+        self.flop_costs = [self.flop_cost(spec) for spec in self.candidates]
+        self.time_costs = [self.time_cost(spec) for spec in self.candidates]
+        self.build_costs = [self.latency.build_heads(spec) if self.latency is not None else 0.0
+                            for spec in self.candidates]
         self._nmse_sum = torch.zeros(self.num_layers, self.num_heads, len(self.candidates), dtype=torch.float64)
 
     @property
@@ -342,7 +343,7 @@ class HeadSearch:
         rule on the totals) to the lower total cost."""
         nmse = self.mean_nmse()
         values = torch.where(nmse.isnan(), math.inf, nmse).tolist()
-        costs = [self.cost(spec) for spec in self.candidates]
+        costs = self.time_costs if self.budget_kind == "time" else self.flop_costs
         groups = {}
         for c, spec in enumerate(self.candidates):
             group = self.index_group(spec)
@@ -399,9 +400,9 @@ class HeadSearch:
                           head_dim=self.head_dim, provenance=provenance(made_by))
         dense = Dense().flops(self.layout, self.head_dim)
         labels = [spec.label for spec in self.candidates]
-        baseline_time = self.time_cost(self.baseline)
-        used_qk = sorted({self.candidates[c].topk for heads in choice for c in heads
-                          if (self.index_group(self.candidates[c]) or ("",))[0] == "qk"})
+        costs = self.time_costs if self.budget_kind == "time" else self.flop_costs
+        used_qk = sorted({spec.topk for heads in layers for spec in heads
+                          if isinstance(spec, DinoTopK) and spec.source == "qk"})
         profile.search = {
             "method": f"per-head lowest NMSE among kernels within the {self.budget_kind} budget of the "
                       "uniform-stride baseline",
@@ -428,21 +429,21 @@ class HeadSearch:
                           "baseline": _round(self.flop_cost(self.baseline))},
                 "time": None if self.latency is None else {
                     "profile": _round(selection.total_time(self) / selection.num_heads),
-                    "baseline": _round(baseline_time),
+                    "baseline": _round(self.time_costs[0]),
                     "index_builds": _round(selection.build_time(self) / selection.num_heads),
                     "latency_table": self.latency.describe()},
             },
-            "candidates": [{"name": label, "kernel": spec.to_dict(), "flops": _round(self.flop_cost(spec)),
-                            "time": None if self.latency is None else _round(self.time_cost(spec)),
-                            **({"index_build": _round(self.latency.build_heads(spec))}
+            "candidates": [{"name": label, "kernel": spec.to_dict(), "flops": _round(self.flop_costs[c]),
+                            "time": None if self.latency is None else _round(self.time_costs[c]),
+                            **({"index_build": _round(self.build_costs[c])}
                                if self.latency is not None and isinstance(spec, DinoTopK) else {})}
-                           for label, spec in zip(labels, self.candidates)],
+                           for c, (label, spec) in enumerate(zip(labels, self.candidates))],
             "over_budget": [spec.label for spec in self.dropped],
             "choice": {
                 "reason": selection.reasons,
                 "best": [[labels[c] for c in row] for row in selection.best],
                 "best_nmse": [[_round(nmse[l, h, c]) for h, c in enumerate(row)] for l, row in enumerate(selection.best)],
-                "cost": [[_round(self.cost(self.candidates[c])) for c in row] for row in choice],
+                "cost": [[_round(costs[c]) for c in row] for row in choice],
             },
             **({"candidate_seconds": {k: round(v, 3) for k, v in self.candidate_seconds.items()}}
                if self.candidate_seconds is not None else {}),
@@ -490,27 +491,26 @@ class Selection:
     def total_nmse(self) -> float:
         return sum(self.values[l][h][c] for l, row in enumerate(self.choice) for h, c in enumerate(row))
 
-    def specs(self, search: HeadSearch):
-        return [search.candidates[c] for row in self.choice for c in row]
+    def chosen(self) -> list[int]:
+        return [c for row in self.choice for c in row]
 
     def total_flops(self, search: HeadSearch) -> float:
-        return sum(search.flop_cost(spec) for spec in self.specs(search))
+        return sum(search.flop_costs[c] for c in self.chosen())
 
     def build_time(self, search: HeadSearch) -> float:
         """Per-input index builds (once per DINO index group the choice uses), dense-head times."""
-        if search.latency is None:
-            return 0.0
         builds = {}
-        for spec in self.specs(search):
-            if isinstance(spec, DinoTopK):
-                builds.setdefault(search.index_group(spec), search.latency.build_heads(spec))
+        for c in self.chosen():
+            group = search.index_group(search.candidates[c])
+            if group is not None:
+                builds.setdefault(group, search.build_costs[c])
         return sum(builds.values())
 
     def total_time(self, search: HeadSearch) -> float:
         """Estimated time of all heads, index builds included, in dense-head times (0 without a table)."""
         if search.latency is None:
             return 0.0
-        return sum(search.time_cost(spec) for spec in self.specs(search)) + self.build_time(search)
+        return sum(search.time_costs[c] for c in self.chosen()) + self.build_time(search)
 
     def total_cost(self, search: HeadSearch) -> float:
         return self.total_time(search) if search.budget_kind == "time" else self.total_flops(search)
@@ -543,12 +543,13 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
                 adapter: str = "qkv", model: str = "qkv", description: str = "q/k/v given directly",
                 backend: str = "auto", chunk_bytes: int = CHUNK_BYTES, time_candidates: bool = False,
                 budget: str = "flops", latency: LatencyTable | None = None,
-                qk_index_owner: tuple[int, int] = (0, 0)) -> Profile:
+                qk_index_owner: tuple[int, int] = (0, 0), progress: bool = False) -> Profile:
     """Profile global attention from Q/K/V given directly.
 
     Args:
         scenes: per scene ``(layout, dino_features [B, S, P, C] or None, layers)`` with ``layers`` yielding
             ``(q, k, v)`` ``[B, H, N, D]`` for global layers 0..L-1 in order (a generator keeps one at a time).
+        progress: a progress bar (scene × global layer) on stderr.
         The other arguments are those of :class:`HeadSearch`.
     Returns:
         The chosen :class:`Profile` (adapter and model names as given), with its search record.
@@ -558,11 +559,17 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
                         latency=latency, qk_index_owner=qk_index_owner)
     dense_plan = LayerPlan([Dense()] * num_heads)
     clock = _Clock()
-    for layout, dino_features, layers in scenes:
-        ctx = KernelContext(layout, dino_features)  # one per scene, shared by its layers as at inference
-        for layer, (q, k, v) in enumerate(layers):
-            search.score(layer, q, k, v, run_layer(dense_plan, q, k, v, ctx, backend), ctx)
-        clock.scene_done()
+    bar = _progress(len(scenes) * num_layers if hasattr(scenes, "__len__") else None, progress)
+    try:
+        for i, (layout, dino_features, layers) in enumerate(scenes):
+            bar.set_description(f"profiling scene {i}")
+            ctx = KernelContext(layout, dino_features)  # one per scene, shared by its layers as at inference
+            for layer, (q, k, v) in enumerate(layers):
+                search.score(layer, q, k, v, run_layer(dense_plan, q, k, v, ctx, backend), ctx)
+                bar.update(1)
+            clock.scene_done()
+    finally:
+        bar.close()
     return search.to_profile(adapter, model, {"description": description, "num_scenes": len(clock.scene_s)},
                              made_by="saf3r.profile_qkv", timing=clock.record())
 
