@@ -44,7 +44,7 @@ from typing import Any, Sequence
 import torch
 
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelContext, KernelSpec, LayerPlan,
-                           OwnFrame, QProbeTopK, Stride, TokenLayout, run_layer, spec_from_dict)
+                           OwnFrame, QProbeTopK, Skip, Stride, TokenLayout, run_layer, spec_from_dict)
 
 from .errors import Saf3rError
 
@@ -140,8 +140,8 @@ class LatencyTable:
 
     def time_ratio(self, spec: KernelSpec, layout: TokenLayout, head_dim: int) -> float:
         """Estimated time of ``spec`` on ``layout`` as a multiple of dense attention's time there (per head)."""
-        if isinstance(spec, Dense):
-            return 1.0
+        if isinstance(spec, (Dense, Skip)):  # dense is the unit; a skipped head runs nothing
+            return 1.0 if isinstance(spec, Dense) else 0.0
         flops = spec.flops(layout, head_dim) / Dense().flops(layout, head_dim)
         return self.entry(spec).slowdown * flops
 

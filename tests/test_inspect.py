@@ -38,6 +38,12 @@ def test_report_shows_kernels_sparsity_and_nmse(searched):
     text = report(prof, layout, source)
     assert f"sparsity {prof.sparsity(LAYOUT, 16):.4f} at the calibration layout: 8 frames, grid 4x4" in text
     assert "calibration: two random layers" in text and "per-head NMSE, chosen / baseline" in text
+    cost = prof.search["cost"]["flops"]
+    assert f"budget: flops; FLOPs {cost['profile']:.4g} of dense at the calibration layout (baseline " \
+           f"{cost['baseline']:.4g})" in text
+    assert "estimated time: none (no latency table" in text
+    reasons = [r for row in prof.search["choice"]["reason"] for r in row]
+    assert "choices: " + ", ".join(f"{r} {reasons.count(r)}" for r in sorted(set(reasons))) in text
     table = text.split("per-head NMSE, chosen / baseline:\n")[1].splitlines()
     assert table[0].split() == ["layer", "h0", "h1", "h2"] and len(table[1].split()) == 4
     chosen, baseline = prof.search["nmse"]["chosen"][0][0], prof.search["nmse"]["baseline"][0][0]

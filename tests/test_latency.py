@@ -13,7 +13,8 @@ from saf3r_adapters.errors import Saf3rError
 from saf3r_adapters.latency import LatencyTable, device_name, latency_table, measure_latency_table
 from saf3r_adapters.profiler import profile_qkv
 from saf3r_adapters.synthetic import planted_scene
-from saf3r_kernels import AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Stride, TokenLayout
+from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride,
+                           TokenLayout)
 
 # One spec of every variant the default candidates use, so that a table of these prices every candidate.
 EVERY_VARIANT = [Stride(4), Stride(64), QProbeTopK(stride=8), DinoTopK(topk=4, source="qk"),
@@ -36,7 +37,7 @@ def test_a_cpu_table_is_measured_and_estimates_by_slowdown(cpu_table, tmp_path):
         entry = table.entry(spec)
         assert entry.time_ratio > 0 and entry.first_call_s > 0
         assert math.isclose(table.time_ratio(spec, layout, 16), entry.slowdown * spec.flops(layout, 16) / dense)
-    assert table.time_ratio(Dense(), layout, 16) == 1.0
+    assert table.time_ratio(Dense(), layout, 16) == 1.0 and table.time_ratio(Skip(), layout, 16) == 0.0
     # Unmeasured parameters take the nearest entry of the variant on a log scale; other flags are ignored.
     assert table.entry(Stride(7)) is table.entries["stride-s4"]
     assert table.entry(Stride(40, keep_anchor=False)) is table.entries["stride-s64"]
