@@ -141,7 +141,8 @@ class HeadSearch:
         num_layers, num_heads, head_dim: the model's global-attention shape.
         sparsity: the target; sets the baseline stride (the uniform stride with that FLOP sparsity).
         candidates: kernels to try: a list of specs (the baseline is added, specs over the budget are dropped), or
-            ``fn(baseline, layout, head_dim, dino_sources) -> specs``; default :func:`default_candidates`.
+            ``fn(baseline, layout, head_dim, dino_sources) -> specs``; default :func:`default_candidates` (those
+            within the baseline's FLOPs; under the time budget, those also within its estimated time).
         dino_sources: the ``dino_topk`` sources the default candidates use (``"dino"`` needs DINO features).
         layout: the calibration layout the budget is computed on; default the first scored scene's.
         backend: kernel backend for :func:`saf3r_kernels.run_layer` (``"auto"``: fast kernels on CUDA, else the
@@ -149,8 +150,9 @@ class HeadSearch:
         chunk_bytes: memory bound that sets how many heads one candidate call scores together.
         time_candidates: record each candidate's scoring time (synchronizing CUDA around it) in
             ``search["candidate_seconds"]``.
-        budget: ``"flops"``: every candidate costs at most the baseline's FLOPs; ``"time"``: at most its estimated
-            time from ``latency`` (a :class:`~saf3r_adapters.latency.LatencyTable`), and the profile's estimated
+        budget: ``"flops"``: every candidate costs at most the baseline's FLOPs (``spec.flops``: the attention of
+            each head; per-input DINO index builds are not counted); ``"time"``: at most its estimated time from
+            ``latency`` (a :class:`~saf3r_adapters.latency.LatencyTable`), and the profile's estimated
             global-attention time, per-input DINO index builds included, at most the baseline's.
         latency: the latency table (required for ``budget="time"``; with ``"flops"`` it adds time estimates to
             the record).
@@ -700,6 +702,7 @@ class _Clock:
         record = {"total_s": round(time.perf_counter() - self.start, 3), "scene_s": self.scene_s}
         if torch.cuda.is_available():
             record["peak_cuda_memory_gib"] = round(torch.cuda.max_memory_allocated() / 2 ** 30, 3)
+            record["cuda_device"] = torch.cuda.get_device_name()
         return record
 
 
