@@ -231,7 +231,8 @@ def source_study(scene: PlantedScene, topk: int = 4) -> dict[str, float]:
     - ``"dino"``: cosine Top-K of the DINO features (one index per input, shared by every head);
     - ``"qk_first"``: the first correspondence head's q·k Top-K, reused by the later ones — what ``patch()`` runs
       for a profile whose correspondence heads use ``source="qk"`` (one context for the whole forward);
-    - ``"qk_own"``: each head's own q·k Top-K (a bound: what the profiler scores ``source="qk"`` with).
+    - ``"qk_own"``: each head's own q·k Top-K (a bound, which inference never runs: its heads share one index, and
+      the profiler scores ``source="qk"`` with that shared index).
     """
     ctx_dino = KernelContext(scene.layout, scene.dino_features)
     ctx_first = KernelContext(scene.layout)
