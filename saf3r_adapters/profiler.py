@@ -162,9 +162,9 @@ class HeadSearch:
     forward that runs ``dino_topk(source="qk", topk=K)`` builds the per-frame Top-K index from its own q·k and
     every later such head reuses it. The search scores these candidates exactly so: only at heads from
     ``qk_index_owner`` on (layer order, then head order), with the index built from the owner's q·k in the
-    scene's shared context. A profile may use one Top-K group only if the owner itself runs it (then it is the
-    first, and every later head gets the index it was scored with); the choice (:meth:`choose`) compares the
-    profile without q·k DINO heads against, per Top-K, the one whose owner runs that group.
+    scene's shared context. A profile uses at most one q·k Top-K group, and only if the owner itself runs it (then
+    the owner is the first such head, and every later one gets the index it was scored with); the choice
+    (:meth:`choose`) compares the profile without q·k DINO heads against, per Top-K, the one whose owner runs it.
     """
 
     def __init__(self, num_layers: int, num_heads: int, head_dim: int, sparsity: float = 0.85,
@@ -215,7 +215,15 @@ class HeadSearch:
         self.candidates, self.dropped = within_budget([self.baseline, *specs], self.cost(self.baseline), self.cost)
         # Per candidate, once: FLOP share, estimated time share (None without a table), per-input build.
         self.flop_costs = [self.flop_cost(spec) for spec in self.candidates]
-        self.time_costs = [self.time_cost(spec) for spec in self.candidates]
+        try:
+            self.time_costs = [self.time_cost(spec) for spec in self.candidates]
+        except Saf3rError as exc:
+            if self.budget_kind == "time":
+                raise
+            # Under the FLOP budget the table only adds estimates: one it cannot price them all with is left out.
+            print(f"saf3r: profile without time estimates: {exc}", file=sys.stderr, flush=True)
+            self.latency = None
+            self.time_costs = [None] * len(self.candidates)
         self.build_costs = [self.latency.build_heads(spec) if self.latency is not None else 0.0
                             for spec in self.candidates]
         self._nmse_sum = torch.zeros(self.num_layers, self.num_heads, len(self.candidates), dtype=torch.float64)

@@ -110,6 +110,15 @@ def test_time_budget_drops_index_groups_whose_build_exceeds_the_total(cpu_table)
         profile_qkv([planted().as_profiler_scene()], 2, 4, 64, budget="time")
 
 
+def test_a_table_missing_a_candidate_fails_the_time_budget_and_is_left_out_of_the_flop_one(cpu_table, capsys):
+    partial = dataclasses.replace(cpu_table, entries={k: e for k, e in cpu_table.entries.items()
+                                                      if e.spec["kind"] != "own_frame"})
+    with pytest.raises(Saf3rError, match="no entry for kernel own_frame"):
+        profile_qkv([planted().as_profiler_scene()], 2, 4, 64, sparsity=0.75, budget="time", latency=partial)
+    prof = profile_qkv([planted().as_profiler_scene()], 2, 4, 64, sparsity=0.75, latency=partial)
+    assert prof.search["cost"]["time"] is None and "profile without time estimates" in capsys.readouterr().err
+
+
 def test_cli_profile_budget_time_measures_on_the_cpu_and_inspect_shows_both_costs(toy_registry, tmp_path,
                                                                                   monkeypatch, capsys):
     from test_profiler import vggt_crop_preprocess, write_images
@@ -136,6 +145,11 @@ def test_cli_profile_budget_time_measures_on_the_cpu_and_inspect_shows_both_cost
     table = tmp_path / "cache" / f"latency-{device_name('cpu')}.json"
     assert cli_main([*args[:-1], str(tmp_path / "again.yaml"), "--latency-table", str(table)]) == 0
     assert "measuring" not in capsys.readouterr().err
+    # A FLOP-budgeted profile reports the time estimate too when the device has a table.
+    flops = [a if a != "time" else "flops" for a in args[:-1]] + [str(tmp_path / "flops.yaml")]
+    assert cli_main(flops) == 0 and "estimated time" in capsys.readouterr().out
+    search = Profile.load(tmp_path / "flops.yaml").search
+    assert search["budget"] == "flops" and search["cost"]["time"]["latency_table"].startswith(device_name("cpu"))
 
 
 def test_the_latency_table_script_runs_end_to_end(tmp_path, monkeypatch, capsys):
