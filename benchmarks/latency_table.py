@@ -20,6 +20,7 @@ from pathlib import Path
 
 import torch
 
+from saf3r_adapters import latency
 from saf3r_adapters.latency import SHIPPED_DIR, device_name, measure_latency_table, table_file
 
 
@@ -28,13 +29,21 @@ def main(argv=None) -> int:
     parser.add_argument("--out", required=True, help="the JSON table to write")
     parser.add_argument("--repeats", type=int, default=7, help="timed calls per spec (median; default 7)")
     parser.add_argument("--backend", default="auto", choices=["auto", "fast", "reference"])
+    parser.add_argument("--kinds", nargs="+", default=None, metavar="KIND",
+                        help="measure only these kernel kinds (default: all of table_specs()); kinds left out are "
+                             "left out of time-budgeted searches, e.g. dino_topk while its first compile stalls")
     parser.add_argument("--device", default="cuda",
                         help="cuda (default), or cpu: the small CPU table, a smoke test of this script")
     args = parser.parse_args(argv)
     if args.device.startswith("cuda") and not torch.cuda.is_available():
         raise SystemExit("latency_table.py measures a GPU and there is none here (--device cpu: a smoke test)")
     start = time.perf_counter()
-    table = measure_latency_table(args.device, repeats=args.repeats, backend=args.backend, progress=True)
+    specs = [spec for spec in latency.table_specs() if args.kinds is None or spec.kind in args.kinds]
+    if not specs:
+        raise SystemExit(f"--kinds {' '.join(args.kinds)}: none of the measured kinds "
+                         f"({', '.join(sorted({s.kind for s in latency.table_specs()}))})")
+    table = measure_latency_table(args.device, repeats=args.repeats, backend=args.backend, specs=specs,
+                                  progress=True)
     path = table.save(args.out)
     seconds = time.perf_counter() - start
     print(f"wrote {path} ({len(table.entries)} specs, dense {table.dense_s * 1e3:.2f} ms, {seconds:.0f} s in all); "

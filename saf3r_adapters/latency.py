@@ -138,6 +138,16 @@ class LatencyTable:
             return same[0][1]
         return min(same, key=lambda pe: abs(math.log(pe[0]) - math.log(param)))[1]
 
+    def prices(self, spec: KernelSpec) -> bool:
+        """Whether :meth:`time_ratio` can estimate ``spec`` (an entry of its variant was measured)."""
+        if isinstance(spec, (Dense, Skip)):
+            return True
+        try:
+            self.entry(spec)
+        except Saf3rError:
+            return False
+        return True
+
     def time_ratio(self, spec: KernelSpec, layout: TokenLayout, head_dim: int) -> float:
         """Estimated time of ``spec`` on ``layout`` as a multiple of dense attention's time there (per head)."""
         if isinstance(spec, (Dense, Skip)):  # dense is the unit; a skipped head runs nothing

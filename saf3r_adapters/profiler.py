@@ -190,6 +190,7 @@ class HeadSearch:
         self.baseline: Stride | None = None
         self.candidates: list[KernelSpec] = []
         self.dropped: list[KernelSpec] = []
+        self.unpriced: list[KernelSpec] = []
         self._nmse_sum: torch.Tensor | None = None  # [L, H, C] float64
         self._count = torch.zeros(num_layers, dtype=torch.long)
         self.candidate_seconds: dict[str, float] | None = {} if time_candidates else None
@@ -212,6 +213,16 @@ class HeadSearch:
         for spec in specs:
             if not isinstance(spec, KernelSpec):
                 raise Saf3rError(f"profiler candidates must be kernel specs, got {spec!r}")
+        self.unpriced = []
+        if self.budget_kind == "time":
+            # A kernel the table has no latency for cannot be held to a time budget: not a candidate (recorded).
+            if not self.latency.prices(self.baseline):
+                raise Saf3rError(f"latency table {self.latency.describe()} has no stride entry for the baseline")
+            self.unpriced = [spec for spec in dict.fromkeys(specs) if not self.latency.prices(spec)]
+            specs = [spec for spec in specs if spec not in self.unpriced]
+            if self.unpriced:
+                print(f"saf3r: the latency table has no entry for {', '.join(s.label for s in self.unpriced)}; "
+                      "left out of the time-budgeted search", file=sys.stderr, flush=True)
         self.candidates, self.dropped = within_budget([self.baseline, *specs], self.cost(self.baseline), self.cost)
         # Per candidate, once: FLOP share, estimated time share (None without a table), per-input build.
         self.flop_costs = [self.flop_cost(spec) for spec in self.candidates]
@@ -449,6 +460,7 @@ class HeadSearch:
                                if self.latency is not None and isinstance(spec, DinoTopK) else {})}
                            for c, (label, spec) in enumerate(zip(labels, self.candidates))],
             "over_budget": [spec.label for spec in self.dropped],
+            "unpriced": [spec.label for spec in self.unpriced],
             "choice": {
                 "reason": selection.reasons,
                 "best": [[labels[c] for c in row] for row in selection.best],

@@ -110,13 +110,20 @@ def test_time_budget_drops_index_groups_whose_build_exceeds_the_total(cpu_table)
         profile_qkv([planted().as_profiler_scene()], 2, 4, 64, budget="time")
 
 
-def test_a_table_missing_a_candidate_fails_the_time_budget_and_is_left_out_of_the_flop_one(cpu_table, capsys):
+def test_kernels_a_table_cannot_price_are_left_out_of_the_time_budget_and_the_table_out_of_the_flop_one(
+        cpu_table, capsys):
     partial = dataclasses.replace(cpu_table, entries={k: e for k, e in cpu_table.entries.items()
                                                       if e.spec["kind"] != "own_frame"})
-    with pytest.raises(Saf3rError, match="no entry for kernel own_frame"):
-        profile_qkv([planted().as_profiler_scene()], 2, 4, 64, sparsity=0.75, budget="time", latency=partial)
+    assert not partial.prices(OwnFrame()) and partial.prices(Stride(5)) and partial.prices(Dense())
+    prof = profile_qkv([planted().as_profiler_scene()], 2, 4, 64, sparsity=0.75, budget="time", latency=partial)
+    assert prof.search["unpriced"] == ["own_frame"] and not prof.uses(OwnFrame)
+    assert "no entry for own_frame; left out of the time-budgeted search" in capsys.readouterr().err
     prof = profile_qkv([planted().as_profiler_scene()], 2, 4, 64, sparsity=0.75, latency=partial)
     assert prof.search["cost"]["time"] is None and "profile without time estimates" in capsys.readouterr().err
+    assert prof.uses(OwnFrame)  # the planted own_frame head gets its kernel under the FLOP budget
+    strides_only = dataclasses.replace(cpu_table, entries={"stride-s4": cpu_table.entries["stride-s4"]})
+    assert profile_qkv([planted().as_profiler_scene()], 2, 4, 64, sparsity=0.75, budget="time",
+                       latency=strides_only).kinds() == [["stride"] * 4] * 2
 
 
 def test_cli_profile_budget_time_measures_on_the_cpu_and_inspect_shows_both_costs(toy_registry, tmp_path,
@@ -165,3 +172,6 @@ def test_the_latency_table_script_runs_end_to_end(tmp_path, monkeypatch, capsys)
     err = capsys.readouterr().err
     assert "latency stride-s8" in err and f"latency_tables/latency-{device_name('cpu')}.json" in err
     assert set(LatencyTable.load(tmp_path / "t.json").entries) == {"stride-s8", "dino_topk-qk"}
+    assert module.main(["--out", str(tmp_path / "s.json"), "--device", "cpu", "--repeats", "1", "--kinds",
+                        "stride"]) == 0
+    assert set(LatencyTable.load(tmp_path / "s.json").entries) == {"stride-s8"}
