@@ -182,6 +182,35 @@ def test_qk_dino_heads_get_at_inference_the_index_they_were_scored_with(owner):
         assert len(qk_heads) >= 3  # the correspondence heads share head 0's index
 
 
+def test_profile_model_scores_each_dino_source_as_the_patched_forward_runs_it(toy):
+    """Through the model: a profile whose every head runs one candidate, patched, gives every head the NMSE the
+    search recorded for that candidate (the q·k index of head 0 of layer 0, reused by the later layers)."""
+    from saf3r_adapters.patching import PatchHandle
+
+    scene = toy_scenes(1)[0]
+    specs = [DinoTopK(topk=2, source="qk"), DinoTopK(topk=2, source="dino")]
+    prof = profile_model(toy, [scene], sparsity=0.75, candidates=specs, adapter=ToyAdapter(), progress=False,
+                         backend="reference")
+    for spec in specs:
+        recorded = prof.search["nmse"]["candidates"][spec.label]
+        uniform = Profile(adapter="toy", model=prof.model, num_heads=2, head_dim=16, layers=[[spec] * 2] * 2)
+        seen = {}
+
+        def factory(site, plan, context):
+            def attend(q, k, v):  # the patched forward's attention, next to dense; dense goes on, as in profiling
+                ctx = context()
+                out, dense = run_layer(plan, q, k, v, ctx, "reference"), run_layer(
+                    LayerPlan([Dense()] * 2), q, k, v, ctx)
+                seen[site.layer] = ((out - dense).square().sum(dim=(0, 2, 3)) / dense.square().sum(dim=(0, 2, 3)))
+                return dense
+            return attend
+
+        with torch.no_grad(), PatchHandle(toy, ToyAdapter(), uniform, "reference", attend_factory=factory):
+            toy(scene)
+        actual = [x for layer in range(2) for x in seen[layer].tolist()]
+        assert actual == pytest.approx([x for row in recorded for x in row], rel=1e-4, abs=1e-9)
+
+
 def test_candidates_over_the_budget_are_dropped_and_recorded():
     layout = TokenLayout(8, (4, 4), special_before=1)
     q, k, v = random_qkv(layout)
