@@ -377,6 +377,10 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
     try:
         for frames, warmup in [(args.warmup_frames, True), *((s, False) for s in args.frames)]:
             for config in configs:
+                if warmup and config.label == "dense" and args.dense_warmup_frames:
+                    frames = args.dense_warmup_frames
+                elif warmup:
+                    frames = args.warmup_frames
                 record = {"frames": frames, "config": config.label}
                 profile, reason = config.profile, skip_reason(config, frames, last.get(config.label), args,
                                                               started, warmup)
@@ -570,6 +574,10 @@ def parse_args(argv=None):
     parser.add_argument("--upstream-max-frames", type=int, default=100,
                         help="largest S of VGGT without the lean path (0: never)")
     parser.add_argument("--warmup-frames", type=int, help="S of the warm-up forwards (default: the smallest S)")
+    parser.add_argument("--dense-warmup-frames", type=int,
+                        help="S of the dense configuration's warm-up instead (dense compiles nothing per S: "
+                             "benchmarks/cold_start.py measures its first forward in a new process within 2 %% "
+                             "of its second), to spend less device time")
     parser.add_argument("--repeats", type=int, default=1, help="timed forwards per run (median reported)")
     parser.add_argument("--run-timeout", type=float, default=240.0,
                         help="skip a run predicted to take longer (seconds)")
