@@ -116,7 +116,9 @@ class PatchHandle:
                 context.release() if last_index_layer else context.park()
             return out
 
-        attend.takes_head_chunks = True
+        # Only the layers that read the per-input index hold more than the dense layer would; they prepare and
+        # attend their heads in chunks to make room for it (saf3r_adapters.attention). Other layers stay whole.
+        attend.takes_head_chunks = reads_index
         return attend
 
     # ---- removal ----------------------------------------------------------------------------------------------

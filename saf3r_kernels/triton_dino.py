@@ -62,12 +62,11 @@ def _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, 
     return acc, m_new, l_i
 
 
-# Integer arguments that change with the frame count are not specialized (Triton would otherwise compile a variant
-# per divisibility-by-16 pattern of them, i.e. a new compile at many new S).
-_S_DEPENDENT = ["stride_qb", "stride_qh", "stride_kb", "stride_kh", "stride_vb", "stride_vh", "stride_ob", "stride_oh"]
-
-
-@triton.jit(do_not_specialize=[*_S_DEPENDENT, "num_extra", "num_tiles"])
+# Triton specializes integer arguments on divisibility by 16, i.e. compiles a variant per pattern. The counts that
+# change with the frame count are loop bounds, where that gains nothing: they are not specialized, so a new S never
+# recompiles. Strides keep it (vectorized loads and stores): q/k/v strides are multiples of D, and the index's rows
+# are padded to a multiple of 16 entries (per_frame_topk), so their pattern never changes.
+@triton.jit(do_not_specialize=["num_extra", "num_tiles"])
 def _tile_attention_kernel(
     Q, K, V, O,
     stride_qb, stride_qh, stride_qn, stride_kb, stride_kh, stride_kn,
@@ -159,7 +158,7 @@ def tile_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torch
     )
 
 
-@triton.jit(do_not_specialize=[*_S_DEPENDENT, "stride_ib", "stride_iq", "num_extra", "keys_per_query"])
+@triton.jit(do_not_specialize=["num_extra", "keys_per_query"])
 def _query_attention_kernel(
     Q, K, V, O, Index,
     stride_qb, stride_qh, stride_qn, stride_kb, stride_kh, stride_kn,
@@ -254,7 +253,7 @@ def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torc
     )
 
 
-@triton.jit(do_not_specialize=["stride_qb", "stride_kb", "stride_ob", "stride_on", "num_queries"])
+@triton.jit(do_not_specialize=["num_queries"])
 def _per_frame_topk_kernel(
     Qf, Kf, Out,
     stride_qb, stride_qn, stride_kb, stride_kn, stride_ob, stride_on, stride_of,
@@ -317,7 +316,8 @@ def per_frame_topk(features: torch.Tensor, num_frames: int, num_patches: int, fr
         keys: ``[B, M, C]`` key rows in the same layout (default: ``features``).
     Returns:
         ``[B, S·P, S, topk]`` (S = num_frames, P = num_patches) patch indices inside each key frame, by decreasing
-        similarity, ties to the lower index; int16 when P < 2**15, else int32.
+        similarity, ties to the lower index; int16 when P < 2**15, else int32; contiguous in its last two
+        dimensions, each query's row padded to a multiple of 16 entries.
     """
     keys = features if keys is None else keys
     b, _, c = features.shape
@@ -326,7 +326,10 @@ def per_frame_topk(features: torch.Tensor, num_frames: int, num_patches: int, fr
     topk = min(topk, num_patches)
     num_queries = num_frames * num_patches
     dtype = torch.int16 if num_patches < 2 ** 15 else torch.int32
-    out = torch.empty(b, num_queries, num_frames, topk, dtype=dtype, device=features.device)
+    # Each query's row holds S·topk entries, padded to a multiple of 16 (see the note on specialization above).
+    row = -(-num_frames * topk // 16) * 16
+    out = torch.empty(b, num_queries, row, dtype=dtype, device=features.device)[:, :, :num_frames * topk]
+    out = out.unflatten(2, (num_frames, topk))
     block_c = min(64, max(16, triton.next_power_of_2(c)))
 
     block_m, block_n = 64, 128  # the first of the earlier autotuning candidates, the one the interpreter ran
