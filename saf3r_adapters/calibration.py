@@ -2,7 +2,7 @@
 
 A calibration directory is one of:
 
-- an **image folder**: its images (``.jpg``, ``.jpeg``, ``.png``, ``.bmp``, ``.webp``), sorted by file name;
+- an **image folder**: its images (:data:`saf3r_adapters.image_files.IMAGE_SUFFIXES`), sorted by file name;
 - an **ETH3D scene** in the layout the DA3 benchmark reads (``depth_anything_3/bench/datasets/eth3d.py``)::
 
       <scene>/images/<name>.JPG
@@ -23,8 +23,8 @@ from typing import Sequence
 
 from .datasets import ETH3D_FILTER_KEYS, ETH3D_SCENES, parse_colmap_images
 from .errors import Saf3rError
+from .image_files import IMAGE_SUFFIXES, images_in_folder
 
-IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".bmp", ".webp")
 ETH3D_POSES = Path("dslr_calibration_jpg") / "images.txt"
 
 
@@ -39,10 +39,7 @@ class CalibrationScene:
 
 
 # ---- finding and sampling frames ------------------------------------------------------------------------------
-def list_images(folder: str | Path) -> list[Path]:
-    """Image files directly in ``folder``, sorted by name."""
-    folder = Path(folder)
-    return sorted(p for p in folder.iterdir() if p.is_file() and p.suffix.lower() in IMAGE_SUFFIXES)
+list_images = images_in_folder
 
 
 def uniform_sample(items: Sequence, max_count: int | None) -> list:

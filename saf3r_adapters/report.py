@@ -8,12 +8,8 @@ from typing import Sequence
 
 import numpy as np
 
+from .kind_style import kind_colour
 from .profile import Profile
-
-KIND_COLOURS = {"dense": "#3b4cc0", "skip": "#dddddd", "stride": "#f4a259", "qprobe_topk": "#e76f51",
-                "anchor_frame": "#2a9d8f", "own_frame": "#8ab17d", "broadcast_anchor": "#9b5de5",
-                "dino_topk": "#e9c46a"}
-
 
 def _profile_grid(ax, profile: Profile) -> None:
     from matplotlib.colors import ListedColormap
@@ -21,7 +17,7 @@ def _profile_grid(ax, profile: Profile) -> None:
 
     kinds = sorted({spec.kind for heads in profile.layers for spec in heads})
     index = {kind: i for i, kind in enumerate(kinds)}
-    colours = [KIND_COLOURS.get(kind, "#999999") for kind in kinds]
+    colours = [kind_colour(kind) for kind in kinds]
     ax.imshow([[index[s.kind] for s in heads] for heads in profile.layers], cmap=ListedColormap(colours),
               vmin=-0.5, vmax=len(kinds) - 0.5, aspect="auto")
     ax.set_xticks(range(profile.num_heads))

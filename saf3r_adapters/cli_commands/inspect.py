@@ -1,17 +1,11 @@
 """``saf3r inspect``: a profile's kernel per layer and head, its sparsity, and the search's per-head NMSE."""
 from __future__ import annotations
 
+from saf3r_adapters.kind_style import DARK_KINDS, KIND_CODES, kind_colour
+
 NAME = "inspect"
 HELP = ("show a profile: the kernel of every global layer and head, the overall sparsity at a stated layout and, "
         "for profiles made by `saf3r profile`, the per-head NMSE of the chosen and baseline kernels")
-
-# Short codes of the built-in kinds for the layer × head tables; kernels of other kinds show their kind name.
-KIND_CODES = {"dense": "dense", "skip": "skip", "stride": "S", "qprobe_topk": "Q", "dino_topk": "D",
-              "anchor_frame": "anchor", "own_frame": "frame", "broadcast_anchor": "bcast"}
-# Colours of the kinds in the PNG (a categorical palette; unknown kinds get grey).
-KIND_COLOURS = {"dense": "#4d4d4d", "skip": "#ffffff", "stride": "#4c72b0", "qprobe_topk": "#55a868",
-                "dino_topk": "#c44e52", "anchor_frame": "#8172b2", "own_frame": "#ccb974",
-                "broadcast_anchor": "#64b5cd"}
 
 
 def add_arguments(parser) -> None:
@@ -113,6 +107,7 @@ def report(profile, layout, layout_source: str) -> str:
         f"sparsity {profile.sparsity(layout, head_dim):.4f} at {layout_source}: {layout.num_frames} frames, grid "
         f"{layout.grid[0]}x{layout.grid[1]}, {layout.special_per_frame} special token(s) per frame"
         + ("" if profile.head_dim else f" (head_dim assumed {head_dim})"),
+        *weights_lines(profile.provenance or {}),
         "",
         "kernels:",
     ]
@@ -146,6 +141,18 @@ def report(profile, layout, layout_source: str) -> str:
     return "\n".join(lines)
 
 
+def weights_lines(provenance: dict) -> list[str]:
+    """What the provenance says about the weights the profile was searched with (none for hand-made profiles)."""
+    weights = provenance.get("weights")
+    if weights is None:
+        return []
+    if weights == "random" or provenance.get("pretrained") is False:
+        seed = provenance.get("seed")
+        return [f"searched on RANDOM-INIT weights{f' (seed {seed})' if seed is not None else ''}, not the "
+                "published model: the heads chosen say little about the trained model's"]
+    return [f"searched on weights {weights}"]
+
+
 def draw(profile, path) -> None:
     """PNG of the layer × head grid coloured by kernel kind, each cell labelled with its short code."""
     import matplotlib
@@ -158,13 +165,13 @@ def draw(profile, path) -> None:
     kinds = sorted({spec.kind for heads in profile.layers for spec in heads})
     index = {kind: i for i, kind in enumerate(kinds)}
     grid = [[index[spec.kind] for spec in heads] for heads in profile.layers]
-    colours = [KIND_COLOURS.get(kind, "#bbbbbb") for kind in kinds]
+    colours = [kind_colour(kind) for kind in kinds]
     fig, ax = plt.subplots(figsize=(max(4.0, 0.5 * profile.num_heads + 2.5), max(3.0, 0.35 * profile.num_layers + 1.5)))
     ax.imshow(grid, cmap=ListedColormap(colours), vmin=-0.5, vmax=len(kinds) - 0.5, aspect="auto")
     for layer, heads in enumerate(profile.layers):
         for head, spec in enumerate(heads):
             ax.text(head, layer, code(spec), ha="center", va="center", fontsize=6,
-                    color="white" if spec.kind in ("dense", "stride", "dino_topk", "anchor_frame") else "black")
+                    color="white" if spec.kind in DARK_KINDS else "black")
     ax.set_xlabel("head")
     ax.set_ylabel("global layer")
     ax.set_xticks(range(profile.num_heads))
