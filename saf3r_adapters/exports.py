@@ -34,15 +34,19 @@ class PointCloud:
     conf_threshold: float
 
 
-def confident_points(pred: Prediction, conf_percentile: float = 40.0, max_points: int = 2_000_000,
-                     seed: int = 0) -> PointCloud:
-    """Pixels whose confidence is at least the ``conf_percentile``-th percentile of the scene's confidences
-    (DA3's export default is 40) and whose depth and world point are finite (depth > 0), randomly thinned to
-    ``max_points`` (seeded)."""
+def confident_mask(pred: Prediction, conf_percentile: float = 40.0) -> tuple[np.ndarray, float]:
+    """``([S, H, W] bool, threshold)``: pixels whose confidence is at least the ``conf_percentile``-th percentile
+    of the scene's confidences (DA3's export default is 40) and whose depth and world point are finite (depth > 0)."""
     valid = np.isfinite(pred.depth) & (pred.depth > 0) & np.isfinite(pred.world_points).all(axis=-1)
     valid &= np.isfinite(pred.conf)
     threshold = float(np.percentile(pred.conf[valid], conf_percentile)) if valid.any() else float("inf")
-    keep = valid & (pred.conf >= threshold)
+    return valid & (pred.conf >= threshold), threshold
+
+
+def confident_points(pred: Prediction, conf_percentile: float = 40.0, max_points: int = 2_000_000,
+                     seed: int = 0) -> PointCloud:
+    """The pixels of :func:`confident_mask`, randomly thinned to ``max_points`` (seeded)."""
+    keep, threshold = confident_mask(pred, conf_percentile)
     frame = np.broadcast_to(np.arange(pred.num_frames, dtype=np.int32)[:, None, None], keep.shape)[keep]
     cloud = PointCloud(points=pred.world_points[keep].astype(np.float32), colors=pred.images[keep],
                        conf=pred.conf[keep].astype(np.float32), frame=frame, conf_threshold=threshold)
