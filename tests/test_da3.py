@@ -14,6 +14,7 @@ import saf3r_adapters as saf3r
 from saf3r_adapters import Profile, Saf3rError
 from saf3r_adapters.registry import get_registry
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride,
+import shared_data
                            TokenLayout)
 
 ADAPTER = get_registry().adapters.get("da3")
@@ -26,7 +27,7 @@ if _missing:
 
 OUTPUT_KEYS = ("depth", "depth_conf", "extrinsics", "intrinsics")
 FRAMES, IMAGE_HW, GRID = 4, (56, 70), (4, 5)  # non-square grid
-SEED_PROFILES = Path(__file__).resolve().parents[1].parent / "shared" / "reference" / "seed-profiles"
+SEED_PROFILES = shared_data.SEED_PROFILES
 # Max |Δ| / max |dense| of depth and depth confidence under the sparse profiles below: measured on these seeded
 # random-init models at 0.0004 .. 0.0017; the bound leaves headroom for BLAS differences across machines.
 MAX_RELATIVE_CHANGE = 0.02

@@ -29,8 +29,9 @@ from saf3r_adapters.prediction import invert_rigid, unproject_depth
 from saf3r_mapanything.adapter import MapAnythingAdapter
 from saf3r_pi3.adapter import Pi3Adapter
 from saf3r_vggt.adapter import VGGTAdapter
+import shared_data
 
-KITCHEN = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "kitchen"
+KITCHEN = shared_data.KITCHEN
 pytestmark = pytest.mark.filterwarnings("ignore:`torch.cuda.amp.autocast:FutureWarning")
 
 

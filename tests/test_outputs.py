@@ -11,8 +11,9 @@ from saf3r_adapters.cli import main
 from saf3r_adapters.outputs import MANIFEST, output_file, output_folder
 from saf3r_adapters.profile import Profile
 from saf3r_kernels import Dense, Stride
+import shared_data
 
-KITCHEN = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "kitchen"
+KITCHEN = shared_data.KITCHEN
 
 
 def tree(folder: Path) -> dict[str, str]:

@@ -20,8 +20,9 @@ from saf3r_adapters.profiler import (HeadSearch, baseline_stride, default_candid
 from saf3r_kernels import (AnchorFrame, Dense, DinoTopK, KernelContext, LayerPlan, QProbeTopK, Stride,
                            TokenLayout, run_layer)
 from toy_adapter import ToyAdapter
+import shared_data
 
-KITCHEN = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "kitchen"
+KITCHEN = shared_data.KITCHEN
 VGGT_128 = TokenLayout(128, (37, 37), special_before=5)
 
 

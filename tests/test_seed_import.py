@@ -11,8 +11,9 @@ import saf3r_adapters as saf3r
 from saf3r_adapters import Profile, Saf3rError
 from saf3r_adapters.seed_import import import_original, is_original_format
 from saf3r_kernels import AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride
+import shared_data
 
-SEED_DIR = Path(__file__).resolve().parents[1].parent / "shared" / "reference" / "seed-profiles"
+SEED_DIR = shared_data.SEED_PROFILES
 # file → (adapter, model, global layers, heads per layer)
 SEEDS = {"vggt.json": ("vggt", "vggt", 24, 16), "pi3.json": ("pi3", "pi3", 18, 16),
          "da3-giant.json": ("da3", "da3-giant", 14, 24), "da3-giant-adjusted.json": ("da3", "da3-giant", 14, 24)}
@@ -44,7 +45,7 @@ def expected_spec(group: dict, head: int):
 def test_seed_profiles_import(name):
     path = SEED_DIR / name
     if not path.exists():
-        pytest.skip(f"seed profiles not found at {SEED_DIR} (the workplace's shared/reference folder)")
+        pytest.skip(f"seed profiles not found at {SEED_DIR} (set SAF3R_TEST_DATA to a folder holding reference/seed-profiles)")
     adapter, model, num_layers, num_heads = SEEDS[name]
     prof = saf3r.load_profile(path)
     assert (prof.adapter, prof.model, prof.num_layers, prof.num_heads) == (adapter, model, num_layers, num_heads)

@@ -14,9 +14,10 @@ from torch import nn
 import saf3r_adapters as saf3r
 from saf3r_adapters import Adapter, Saf3rError
 from saf3r_adapters.testing import (ContractCase, PreparedCase, assert_layout_matches_positions,
+import shared_data
                                     assert_outputs_equal, recording_calls, relative_change)
 
-SEED_PROFILES = Path(__file__).resolve().parents[1].parent / "shared" / "reference" / "seed-profiles"
+SEED_PROFILES = shared_data.SEED_PROFILES
 """The original SAF3R profiles (not shipped: they carry no license); tests that need them skip without them."""
 
 
