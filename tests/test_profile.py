@@ -184,7 +184,7 @@ def test_builtin_profile_by_name_and_unknown_name(toy_registry, tmp_path, monkey
     assert saf3r.builtin_profiles() == {"toy-mixed": str(path)}
     assert saf3r.load_profile("toy-mixed") == make_profile()
     with pytest.raises(Saf3rError, match=r"profile 'toy-sparse' is neither a file, a built-in profile name "
-                                         r"\(toy-mixed\) nor an hf:// URL"):
+                                         r"\(toy-mixed\), original:NAME nor an hf:// URL"):
         saf3r.load_profile("toy-sparse")
 
 
