@@ -7,16 +7,30 @@
 """
 __version__ = "0.1.0"
 
-from .adapter import Adapter, Anchor, AttnSite, DinoTap
 from .errors import Saf3rError
 from .hookspecs import hookimpl
-from .loading import builtin_profiles, load_profile, uniform_profile
-from .patching import PatchHandle, patch
-from .profile import Profile
-from .profiler import profile_model
-from .registry import get_registry
 
-__all__ = [
-    "Adapter", "Anchor", "AttnSite", "DinoTap", "PatchHandle", "Profile", "Saf3rError", "builtin_profiles",
-    "get_registry", "hookimpl", "load_profile", "patch", "profile_model", "uniform_profile",
-]
+# The rest of the public API imports torch: it is loaded on first use (PEP 562), so that `saf3r --help` and the
+# plugins' entry-point modules, which need only `hookimpl`, start without it.
+_LAZY = {
+    "Adapter": ".adapter", "Anchor": ".adapter", "AttnSite": ".adapter", "DinoTap": ".adapter",
+    "builtin_profiles": ".loading", "load_profile": ".loading", "uniform_profile": ".loading",
+    "PatchHandle": ".patching", "patch": ".patching", "Profile": ".profile", "profile_model": ".profiler",
+    "get_registry": ".registry",
+}
+
+__all__ = sorted([*_LAZY, "Saf3rError", "hookimpl"])
+
+
+def __getattr__(name: str):
+    if name not in _LAZY:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(_LAZY[name], __name__), name)
+    globals()[name] = value  # later lookups skip __getattr__
+    return value
+
+
+def __dir__():
+    return __all__

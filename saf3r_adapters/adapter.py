@@ -71,6 +71,8 @@ class Adapter:
     """Import names of the upstream packages the model needs (checked by ``saf3r doctor``)."""
     install_hint: str = ""
     """The command that installs the upstream package."""
+    upstream_on_pypi: bool = True
+    """False where the upstream package exists only on GitHub (VGGT, π³, MapAnything): the install advice says so."""
     hub_ids: dict[str, str] = {}
     """Hugging Face Hub id of the published weights per model name (the default of ``saf3r run --weights``)."""
     reference_image_hw: dict[str, tuple[int, int]] = {}
@@ -179,10 +181,22 @@ class Adapter:
         """Raise :class:`Saf3rError` naming the install command if an upstream package is missing."""
         import importlib.util
 
-        missing = [m for m in self.requires if importlib.util.find_spec(m) is None]
+        missing = self.missing_upstream()
         if missing:
             raise Saf3rError(f"{self.name}: upstream package(s) {', '.join(missing)} not installed; "
-                             f"install with: {self.install_hint}")
+                             f"{self.install_advice()}")
+
+    def missing_upstream(self) -> list[str]:
+        """The import names of :attr:`requires` that are not installed."""
+        import importlib.util
+
+        return [m for m in self.requires if importlib.util.find_spec(m) is None]
+
+    def install_advice(self) -> str:
+        """Where the upstream package comes from and the exact command (``saf3r doctor`` and errors print it)."""
+        where = "" if self.upstream_on_pypi else ("not on PyPI, only on GitHub (or pip install --no-deps a local "
+                                                  "clone); ")
+        return f"{where}install with: {self.install_hint}"
 
     def __repr__(self):
         return f"<{type(self).__name__} {self.name!r}>"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import pkgutil
 import sys
 
@@ -22,13 +23,33 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+EXIT_BAD_INPUT = 2
+EXIT_FAILED = 1
+EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report a Ctrl-C
+TRACEBACK_VARIABLE = "SAF3R_TRACEBACK"
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Run one subcommand. Every way it can end that is not success is one line on stderr: bad input (a
+    :class:`Saf3rError`, exit 2), Ctrl-C (exit 130) or an unexpected failure (exit 1; ``SAF3R_TRACEBACK=1`` re-raises
+    it with its traceback). Writing commands leave their target as it was in each case (:mod:`.outputs`)."""
     args = build_parser().parse_args(argv)
+    prefix = f"saf3r {args.command}"
     try:
         return args._run(args)
     except Saf3rError as exc:
-        print(f"saf3r {args.command}: error: {exc}", file=sys.stderr)
-        return 2
+        print(f"{prefix}: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print(f"{prefix}: interrupted (outputs left as they were)", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except Exception as exc:
+        if os.environ.get(TRACEBACK_VARIABLE, "") not in ("", "0"):
+            raise
+        message = " ".join(str(exc).split()) or "(no message)"
+        print(f"{prefix}: failed: {type(exc).__name__}: {message} (set {TRACEBACK_VARIABLE}=1 for the traceback)",
+              file=sys.stderr)
+        return EXIT_FAILED
 
 
 if __name__ == "__main__":

@@ -24,13 +24,13 @@ from saf3r_kernels import TokenLayout
 
 from .adapter import Adapter
 from .errors import Saf3rError
+from .image_files import IMAGE_SUFFIXES, images_in_folder
 from .loading import load_profile, uniform_profile
 from .patching import patch
 from .prediction import Prediction
 from .profile import Profile
 from .registry import get_registry
 
-IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".bmp", ".webp", ".tif", ".tiff")
 DTYPES = {"fp32": torch.float32, "bf16": torch.bfloat16, "fp16": torch.float16}
 UNIFORM_PREFIX = "uniform:"
 
@@ -42,7 +42,7 @@ def list_images(spec: str | os.PathLike) -> list[Path]:
     text = os.fspath(spec)
     path = Path(text).expanduser()
     if path.is_dir():
-        found = sorted(p for p in path.iterdir() if p.is_file() and p.suffix.lower() in IMAGE_SUFFIXES)
+        found = images_in_folder(path)
         if not found:
             raise Saf3rError(f"{text}: no image files ({', '.join(IMAGE_SUFFIXES)}) in this folder")
         return found
@@ -83,9 +83,40 @@ def dtype_name(dtype: torch.dtype) -> str:
 
 
 # ---- model and profile ---------------------------------------------------------------------------------------------
-def load_model(model_name: str, weights: str | None, device: torch.device) -> tuple[Adapter, nn.Module, str]:
+DEFAULT_SEED = 0
+"""The seed of every command's random draws (random-init weights, sampling) unless ``--seed`` says otherwise."""
+
+
+def seed_everything(seed: int) -> None:
+    """Seed Python's, NumPy's and torch's global generators (CPU and every CUDA device).
+
+    On CPU the same seed gives the same numbers run after run. On CUDA the weights drawn are the same, but some
+    kernels are not bitwise deterministic (atomics in cuBLAS/cuDNN reductions and in the Triton kernels' splits),
+    so outputs may differ in the last bits between runs; saf3r does not switch on
+    ``torch.use_deterministic_algorithms``, which would slow attention down.
+    """
+    import random
+
+    import numpy as np
+
+    random.seed(seed)
+    np.random.seed(seed % 2**32)
+    torch.manual_seed(seed)
+
+
+def describe_weights(weights: str, seed: int | None = None) -> str:
+    """How summaries name ``weights``: the Hub id or path as given, or a loud note for a random init."""
+    if weights != "random":
+        return weights
+    return ("RANDOM INIT" + (f" (seed {seed})" if seed is not None else "")
+            + ": not the published model, so the reconstruction is not meaningful")
+
+
+def load_model(model_name: str, weights: str | None, device: torch.device,
+               seed: int = DEFAULT_SEED) -> tuple[Adapter, nn.Module, str]:
     """``(adapter, model in eval mode, weights used)``. ``weights`` None means the adapter's Hub id for the model
-    (:attr:`Adapter.hub_ids`)."""
+    (:attr:`Adapter.hub_ids`). The global generators are seeded with ``seed`` (:func:`seed_everything`) before the
+    model is built, so a random init is the same for the same seed."""
     adapter = get_registry().adapter_for_model_name(model_name)
     adapter.require_upstream()
     if weights is None:
@@ -93,6 +124,7 @@ def load_model(model_name: str, weights: str | None, device: torch.device) -> tu
         if weights is None:
             raise Saf3rError(f"{model_name}: no published weights known to adapter {adapter.name!r}; pass "
                              "--weights HUB_ID|PATH|random")
+    seed_everything(seed)
     return adapter, adapter.build(model_name, weights, device).eval(), weights
 
 
@@ -131,6 +163,20 @@ def is_dense(profile: Profile) -> bool:
     return all(spec.kind == "dense" for heads in profile.layers for spec in heads)
 
 
+def sparsity_note(profile: Profile, layout: TokenLayout | None) -> str | None:
+    """Why a profile's sparsity at ``layout`` is below the one its provenance states at its reference input
+    (built-in profiles record ``sparsity_at_reference``), or None when it is not."""
+    stated = (profile.provenance or {}).get("sparsity_at_reference")
+    if stated is None or layout is None:
+        return None
+    here = profile.sparsity(layout, profile.head_dim)
+    if here >= stated - 0.01:
+        return None
+    return (f"sparsity {100 * here:.1f}% here, {100 * stated:.1f}% at the profile's reference input "
+            f"({profile.provenance.get('reference_input', '?')}): kept tokens (special tokens, the anchor frame) "
+            f"are a larger share of {layout.num_frames} frames")
+
+
 # ---- running ------------------------------------------------------------------------------------------------------
 @dataclass
 class RunStats:
@@ -147,6 +193,7 @@ class RunStats:
     dtype: str
     device: str
     kernel_counts: dict[str, int] = field(default_factory=dict)
+    warmup: int = 0  # untimed forwards before the timed one
 
     def summary(self) -> str:
         layout = self.layout
@@ -162,7 +209,7 @@ class RunStats:
         return {"label": self.label, "num_frames": self.num_frames, "sparsity": self.sparsity,
                 "seconds": self.seconds, "peak_memory_bytes": self.peak_memory_bytes,
                 "memory_kind": self.memory_kind, "dtype": self.dtype, "device": self.device,
-                "kernel_counts": self.kernel_counts,
+                "kernel_counts": self.kernel_counts, "warmup": self.warmup,
                 "layout": None if layout is None else {
                     "num_frames": layout.num_frames, "grid": list(layout.grid),
                     "tokens_per_frame": layout.tokens_per_frame, "num_tokens": layout.num_tokens}}
@@ -204,8 +251,23 @@ def _layer_progress(adapter: Adapter, model: nn.Module, label: str, enabled: boo
 
 
 def default_warmup(device: torch.device) -> int:
-    """Untimed forwards before the timed one: 1 on CUDA (kernel selection, Triton compilation), 0 on CPU."""
-    return 1 if device.type == "cuda" else 0
+    """Untimed forwards before the timed one: 1 on every device. The first forward pays one-time costs (CUDA
+    kernel selection and Triton compilation, CPU allocator growth and thread-pool start-up) that would otherwise
+    be charged to whichever path runs first."""
+    return 1
+
+
+def speedup(dense: RunStats, sparse: RunStats) -> float:
+    """Dense over sparse seconds of the timed forwards."""
+    return dense.seconds / sparse.seconds
+
+
+def speedup_line(dense: RunStats, sparse: RunStats) -> str:
+    """``speed-up 1.33x (...)`` saying how it was measured: the timed forwards, warm-up, device and dtype."""
+    warm = (f"after {sparse.warmup} untimed warm-up forward(s) each" if sparse.warmup and dense.warmup
+            else "WITHOUT warm-up on at least one path: one-time start-up costs are included")
+    return (f"speed-up {speedup(dense, sparse):.2f}x (dense {dense.seconds:.3g} s / sparse {sparse.seconds:.3g} s, "
+            f"one timed forward each {warm}, {sparse.dtype} on {sparse.device})")
 
 
 def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], profile: Profile | None,
@@ -261,5 +323,5 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
     sparsity = profile.sparsity(seen, profile.head_dim) if profile is not None and seen is not None else 0.0
     counts = dict(profile.counts()) if profile is not None else {}
     stats = RunStats(label, prediction.num_frames, seen, sparsity, seconds, int(peak), kind, dtype_name(dtype),
-                     str(device), counts)
+                     str(device), counts, warmup)
     return RunResult(prediction, stats)

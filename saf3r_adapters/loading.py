@@ -8,6 +8,7 @@ from torch import nn
 
 from saf3r_kernels import spec_from_dict
 
+from . import original_profiles
 from .errors import Saf3rError
 from .profile import Profile, _read_yaml, provenance
 from .registry import get_registry
@@ -22,7 +23,9 @@ def load_profile(src: Any, model: nn.Module | None = None) -> Profile:
     - a :class:`Profile` (returned as is);
     - a path to a saf3r YAML profile or an original SAF3R JSON profile (detected by content);
     - a built-in profile name (``saf3r adapters`` lists them), or ``"dense"`` when ``model`` is given;
-    - ``"hf://<org>/<repo>/<path/in/repo.yaml>"``, fetched with ``huggingface_hub`` (cached; offline-aware).
+    - ``"hf://<org>/<repo>/<path/in/repo.yaml>"``, fetched with ``huggingface_hub`` (cached; offline-aware);
+    - ``"original:vggt"`` / ``"original:pi3"`` / ``"original:da3-giant"``: the original SAF3R profile, fetched from
+      its repository at a pinned commit and checksum (:mod:`saf3r_adapters.original_profiles`; cached).
 
     ``model`` (optional) names the model an original SAF3R JSON is for, when its layer count does not tell.
     """
@@ -33,6 +36,8 @@ def load_profile(src: Any, model: nn.Module | None = None) -> Profile:
     text = os.fspath(src)
     if text.startswith(HF_PREFIX):
         return _load_file(_hf_download(text), model)
+    if text.startswith(original_profiles.PREFIX):
+        return _load_file(original_profiles.original_profile_path(text[len(original_profiles.PREFIX):]), model)
     if os.path.exists(text):
         return _load_file(text, model)
     if text == "dense" and model is not None:
@@ -41,7 +46,7 @@ def load_profile(src: Any, model: nn.Module | None = None) -> Profile:
     if text in builtins:
         return _load_file(builtins[text], model)
     raise Saf3rError(f"profile {text!r} is neither a file, a built-in profile name "
-                     f"({', '.join(sorted(builtins)) or 'none installed'}) nor an hf:// URL")
+                     f"({', '.join(sorted(builtins)) or 'none installed'}), original:NAME nor an hf:// URL")
 
 
 def builtin_profiles() -> dict[str, str]:
@@ -71,6 +76,9 @@ def _hf_download(url: str) -> str:
     from huggingface_hub import hf_hub_download
     from huggingface_hub.errors import EntryNotFoundError, LocalEntryNotFoundError, RepositoryNotFoundError
 
+    from .hub import offline_unless_reachable
+
+    offline_unless_reachable()
     try:
         return hf_hub_download(repo_id=repo_id, filename=filename)
     except LocalEntryNotFoundError:

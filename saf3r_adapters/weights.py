@@ -102,7 +102,11 @@ def _from_pretrained(model_class: type, repo_or_dir: str, init_kwargs: dict) -> 
     from huggingface_hub.errors import (EntryNotFoundError, GatedRepoError, HFValidationError,
                                         LocalEntryNotFoundError, RepositoryNotFoundError)
 
+    from .hub import offline_unless_reachable
+
     name = model_class.__name__
+    if not Path(repo_or_dir).is_dir():
+        offline_unless_reachable()
     try:
         return model_class.from_pretrained(repo_or_dir, strict=True, map_location="cpu", **init_kwargs)
     except LocalEntryNotFoundError:

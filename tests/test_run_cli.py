@@ -15,8 +15,9 @@ from saf3r_adapters.datasets import (evaluate_scene, load_scenes, parse_colmap_i
 from saf3r_adapters.demo_scene import BOX_MAX, BOX_MIN, ROOM_MAX, ROOM_MIN, SPHERE_CENTER, SPHERE_RADIUS
 from saf3r_adapters.demo_scene import render_demo_scene
 from saf3r_adapters.prediction import Prediction, invert_rigid, unproject_depth
+import shared_data
 
-KITCHEN = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "kitchen"
+KITCHEN = shared_data.KITCHEN
 
 
 def needs_da3():
@@ -49,10 +50,13 @@ def test_run_writes_exports_and_compares_dense(kitchen, tmp_path, capsys):
     out = tmp_path / "out"
     code, stdout, _ = run_cli(capsys, "run", "--model", "da3-small", "--images", str(kitchen), "--weights", "random",
                               "--profile", "uniform:stride,stride=4", "--out", str(out), "--process-res", "126",
-                              "--compare-dense", "--quiet", "--device", "cpu")
+                              "--compare-dense", "--quiet", "--device", "cpu", "--export", "colmap")
     assert code == 0
-    assert "random init" in stdout and "speed-up" in stdout and "sparse vs dense" in stdout
+    assert "RANDOM INIT (seed 0)" in stdout and "speed-up" in stdout and "sparse vs dense" in stdout
+    assert "after 1 untimed warm-up forward(s) each" in stdout  # both paths warmed by default, on CPU too
     summary = json.loads((out / "summary.json").read_text())
+    assert summary["pretrained"] is False and summary["seed"] == 0
+    assert summary["run"]["warmup"] == summary["dense"]["warmup"] == 1
     assert summary["images"] == sorted(p.name for p in kitchen.iterdir())
     assert summary["run"]["num_frames"] == 3 and summary["run"]["sparsity"] > 0.3
     assert summary["dense"]["sparsity"] == 0.0 and summary["speedup"] > 0
@@ -65,6 +69,12 @@ def test_run_writes_exports_and_compares_dense(kitchen, tmp_path, capsys):
     assert np.load(out / "depth.npz")["depth"].shape == (3, cameras["height"], cameras["width"])
     assert (out / "dense" / "points.ply").is_file() and (out / "report.png").is_file()
     assert not list(tmp_path.glob(".out.partial-*"))
+    import pycolmap
+
+    colmap = pycolmap.Reconstruction(str(out / "colmap"))
+    assert colmap.num_images() == 3 and [colmap.images[i + 1].name for i in range(3)] == summary["images"]
+    assert summary["exports"]["colmap"]["points3D"] == colmap.num_points3D()
+    assert "colmap/:" in stdout and "within 2 px" in stdout
 
 
 def test_da3_preprocessing_sizes_follow_input_processor(kitchen):

@@ -64,8 +64,10 @@ class MapAnythingAdapter(Adapter):
     model_names = tuple(HUB_IDS)
     hub_ids = HUB_IDS
     requires = ("mapanything", "uniception")
-    install_hint = ('pip install "saf3r[mapanything]" '
-                    f'"mapanything @ git+https://github.com/facebookresearch/map-anything@{UPSTREAM_COMMIT}"')
+    install_hint = ('pip install --no-deps '
+                    f'"mapanything @ git+https://github.com/facebookresearch/map-anything@{UPSTREAM_COMMIT}" '
+                    'uniception==0.1.7 jaxtyping wadler-lindig')
+    upstream_on_pypi = False
 
     def matches(self, model: nn.Module) -> bool:
         aat = sys.modules.get(_AAT_MODULE)
@@ -145,7 +147,7 @@ class MapAnythingAdapter(Adapter):
         except (Saf3rError, ImportError) as exc:
             # ImportError: mapanything installed without its dependencies (timm, torchvision, opencv, hydra-core).
             problem = exc if isinstance(exc, Saf3rError) else (
-                f"the mapanything package does not import ({exc}); install it with: {self.install_hint}")
+                f"the mapanything package does not import ({exc}); {self.install_advice()}")
             raise Saf3rError(f"cannot build {model_name!r} from {weights!r}: {problem}") from None
         from saf3r_adapters.weights import build_hub_model
 
@@ -292,6 +294,9 @@ def released_config(repo_id: str, model_class: type) -> dict:
     from huggingface_hub import hf_hub_download
     from huggingface_hub.errors import LocalEntryNotFoundError
 
+    from saf3r_adapters.hub import offline_unless_reachable
+
+    offline_unless_reachable()
     try:
         path = hf_hub_download(repo_id=repo_id, filename="config.json")
     except LocalEntryNotFoundError:

@@ -33,7 +33,8 @@ class Pi3Adapter(Adapter):
     hub_ids = {"pi3": HUB_ID}
     reference_image_hw = {"pi3": (434, 574)}
     requires = ("pi3",)
-    install_hint = f'pip install "saf3r[pi3]" "pi3 @ git+https://github.com/yyfz/Pi3@{UPSTREAM_COMMIT}"'
+    install_hint = f'pip install --no-deps "pi3 @ git+https://github.com/yyfz/Pi3@{UPSTREAM_COMMIT}"'
+    upstream_on_pypi = False
 
     def matches(self, model: nn.Module) -> bool:
         module = sys.modules.get("pi3.models.pi3")

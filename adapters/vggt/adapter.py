@@ -30,7 +30,8 @@ class VGGTAdapter(Adapter):
     hub_ids = {"vggt": HUB_ID}
     reference_image_hw = {"vggt": (392, 518)}
     requires = ("vggt",)
-    install_hint = f'pip install "saf3r[vggt]" "vggt @ git+https://github.com/facebookresearch/vggt@{UPSTREAM_COMMIT}"'
+    install_hint = f'pip install --no-deps "vggt @ git+https://github.com/facebookresearch/vggt@{UPSTREAM_COMMIT}"'
+    upstream_on_pypi = False
 
     def matches(self, model: nn.Module) -> bool:
         module = sys.modules.get("vggt.models.vggt")

@@ -14,8 +14,8 @@ def run(args) -> int:
 
     registry = get_registry()
     for name, adapter in sorted(registry.adapters.items()):
-        missing = _missing(adapter.requires)
-        state = "ready" if not missing else f"upstream missing ({', '.join(missing)}): {adapter.install_hint}"
+        missing = adapter.missing_upstream()
+        state = "ready" if not missing else f"upstream missing ({', '.join(missing)}): {adapter.install_advice()}"
         print(f"{name:14s} plugin={registry.adapter_source[name]:14s} models={', '.join(adapter.model_names)}")
         print(f"{'':14s} {state}")
         for profile in sorted(adapter.builtin_profiles()):
@@ -30,8 +30,3 @@ def run(args) -> int:
         print("no adapters installed")
     return 0
 
-
-def _missing(modules) -> list[str]:
-    import importlib.util
-
-    return [m for m in modules if importlib.util.find_spec(m) is None]

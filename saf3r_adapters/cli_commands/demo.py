@@ -23,6 +23,8 @@ def add_arguments(parser) -> None:
                         help=f"DA3-small weights (default: {HUB_ID} if it is in the local Hugging Face cache, "
                              "else a seeded random init; the demo never downloads)")
     parser.add_argument("--device", default=None, help="torch device (default: cuda if available, else cpu)")
+    parser.add_argument("--seed", type=int, default=None,
+                        help="seed of the random init when the weights are not cached (default: 0)")
     parser.add_argument("--quiet", action="store_true", help="no progress messages on stderr")
 
 
@@ -51,8 +53,6 @@ def run(args) -> int:
     import sys
     from pathlib import Path
 
-    import torch
-
     from saf3r_adapters import inference as I
     from saf3r_adapters.demo_scene import render_demo_scene, write_scene
     from saf3r_adapters.errors import Saf3rError
@@ -62,7 +62,7 @@ def run(args) -> int:
     from saf3r_adapters.report import write_report
 
     from .eval import format_table
-    from .run import deviation_parts, log
+    from .run import announce_weights, deviation_parts, log, seed_of
 
     if args.views < 3:
         raise Saf3rError(f"--views must be at least 3 (trajectory metrics need non-collinear cameras), "
@@ -73,9 +73,10 @@ def run(args) -> int:
         log(args, f"rendering {args.views} views of {args.width}x{args.height} pixels")
         scene = render_demo_scene(args.views, args.height, args.width)
         paths = write_scene(scene, stage / "scene")
-        log(args, f"building {MODEL} ({'random init' if weights == 'random' else weights}) on {device}")
-        torch.manual_seed(0)
-        adapter, model, weights = I.load_model(MODEL, weights, device)
+        log(args, f"building {MODEL} on {device}")
+        seed = seed_of(args)
+        adapter, model, weights = I.load_model(MODEL, weights, device, seed)
+        announce_weights(args, weights, seed)
         profile = I.resolve_profile(args.profile, model, adapter)
         inputs = adapter.preprocess(model, paths, max(args.height, args.width))
         dtype = I.resolve_dtype("auto", device)
@@ -90,32 +91,34 @@ def run(args) -> int:
             (stage / name).mkdir()
             export_prediction(stage / name, result.prediction, names)
         dense, sparse = results["dense"], results["sparse"]
-        speedup = dense.stats.seconds / sparse.stats.seconds
+        speedup_line = I.speedup_line(dense.stats, sparse.stats)
         record = {
-            "model": MODEL, "weights": weights, "pretrained": weights != "random", "profile": args.profile,
+            "model": MODEL, "weights": weights, "pretrained": weights != "random", "seed": seed,
+            "profile": args.profile,
             "views": args.views, "image_size": [args.height, args.width],
             "vs_ground_truth": {name: scene_metrics(r.prediction, scene) for name, r in results.items()},
             "sparse_vs_dense": prediction_deviation(sparse.prediction, dense.prediction),
-            "runs": {name: r.stats.to_dict() for name, r in results.items()}, "speedup": speedup,
+            "runs": {name: r.stats.to_dict() for name, r in results.items()},
+            "speedup": I.speedup(dense.stats, sparse.stats), "speedup_measured": speedup_line,
         }
         (stage / "metrics.json").write_text(json.dumps(record, indent=1))
         profile.save(stage / "profile.yaml")
         table = format_table(record["vs_ground_truth"])
-        note = ("weights: RANDOM INIT - pretrained DA3-small weights are not in the local cache and the demo does "
-                "not download, so depth and poses are not meaningful; the pipeline, sparsity and timing are real"
-                if weights == "random" else f"weights: {weights}")
+        note = (f"weights: RANDOM INIT (seed {seed}) - pretrained DA3-small weights are not in the local cache and "
+                "the demo does not download, so depth and poses are not meaningful; the pipeline, sparsity and "
+                "timing are real" if weights == "random" else f"weights: {weights}")
         write_report(stage / "report.png", f"saf3r demo: {MODEL}, dense vs {args.profile}", note,
                      profile, scene.images, {"dense": dense.prediction.depth, "sparse": sparse.prediction.depth},
                      {"dense": dense.stats.seconds, "sparse": sparse.stats.seconds},
                      [f"sparsity {100 * sparse.stats.sparsity:.1f}% of global-attention FLOPs",
-                      f"speed-up {speedup:.2f}x ({device}, one forward each)", "", "vs ground truth:", table, "",
+                      speedup_line, "", "vs ground truth:", table, "",
                       "sparse vs dense:", *(f"  {p}" for p in deviation_parts(record["sparse_vs_dense"]))],
                      ground_truth=scene.depth)
-    print(f"saf3r demo: {MODEL}, weights: " + ("RANDOM INIT (not pretrained; outputs are not meaningful)"
-                                               if weights == "random" else weights))
+    print(f"saf3r demo: {MODEL}, weights: {I.describe_weights(weights, seed)}")
     for result in results.values():
         print(f"  {result.stats.summary()}")
-    print(f"  speed-up {speedup:.2f}x; sparse vs dense: {', '.join(deviation_parts(record['sparse_vs_dense']))}")
+    print(f"  {speedup_line}")
+    print(f"  sparse vs dense: {', '.join(deviation_parts(record['sparse_vs_dense']))}")
     print("  vs ground truth:")
     print("\n".join(f"    {line}" for line in table.splitlines()))
     print(f"  wrote {Path(args.out)}/: report.png, metrics.json, profile.yaml, scene/, dense/, sparse/")

@@ -32,9 +32,9 @@ def run(args) -> int:
         print("triton: not installed (fast kernels off); install with: pip install \"saf3r[fast]\"")
     registry = get_registry()
     for name, adapter in sorted(registry.adapters.items()):
-        missing = [m for m in adapter.requires if importlib.util.find_spec(m) is None]
+        missing = adapter.missing_upstream()
         if missing:
-            print(f"{name}: missing {', '.join(missing)}; install with: {adapter.install_hint}")
+            print(f"{name}: missing {', '.join(missing)}; {adapter.install_advice()}")
         else:
             print(f"{name}: ok ({', '.join(adapter.requires)})")
     for problem in registry.failures:

@@ -1,7 +1,7 @@
 """``saf3r eval``: a benchmark's metrics for the dense model and for a sparse profile, side by side."""
 from __future__ import annotations
 
-from .run import add_model_arguments, log
+from .run import add_model_arguments, announce_weights, log, plural, seed_of
 
 NAME = "eval"
 HELP = ("evaluate a model on a benchmark layout (7scenes, eth3d, co3d, scannet), dense and with a sparse profile; "
@@ -60,8 +60,10 @@ def run(args) -> int:
         device = I.resolve_device(args.device)
         dtype = I.resolve_dtype(args.dtype, device)
         warmup = I.default_warmup(device) if args.warmup is None else args.warmup
-        log(args, f"{len(scenes)} {args.dataset} scene(s); building {args.model} on {device}")
-        adapter, model, weights = I.load_model(args.model, args.weights, device)
+        log(args, f"{plural(len(scenes), args.dataset + ' scene')}; building {args.model} on {device}")
+        seed = seed_of(args)
+        adapter, model, weights = I.load_model(args.model, args.weights, device, seed)
+        announce_weights(args, weights, seed)
         runs = {"dense": None}  # the unpatched model
         if args.profile not in (None, "dense"):
             runs[args.profile] = I.resolve_profile(args.profile, model, adapter)
@@ -78,10 +80,11 @@ def run(args) -> int:
                 scores["sparsity"] = result.stats.sparsity
                 per_scene[name][scene.name] = scores
         summary = {name: summarize(args.dataset, results) for name, results in per_scene.items()}
-        print(f"saf3r eval: {args.model} (weights: {weights}) on {args.dataset}, {len(scenes)} scene(s), at most "
-              f"{args.frames} frames each")
+        print(f"saf3r eval: {args.model} (weights: {I.describe_weights(weights, seed)}) on {args.dataset}, "
+              f"{plural(len(scenes), 'scene')}, at most {args.frames} frames each")
         print(format_table(summary))
-        record = {"model": args.model, "weights": weights, "dataset": args.dataset, "root": str(args.root),
+        record = {"model": args.model, "weights": weights, "pretrained": weights != "random", "seed": seed,
+                  "dataset": args.dataset, "root": str(args.root),
                   "frames": args.frames, "profile": args.profile, "gt_samples": args.gt_samples, "mean": summary,
                   "scenes": {name: {scene: {k: float(v) for k, v in scores.items() if not k.startswith("_")}
                                     for scene, scores in results.items()} for name, results in per_scene.items()}}

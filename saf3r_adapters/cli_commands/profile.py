@@ -10,8 +10,11 @@ DTYPES = {"fp32": "float32", "bf16": "bfloat16", "fp16": "float16"}
 
 def add_arguments(parser) -> None:
     parser.add_argument("--model", required=True, help="model name, e.g. vggt, pi3, da3-small (see `saf3r adapters`)")
-    parser.add_argument("--weights", default="random",
-                        help="Hugging Face Hub id, local checkpoint path, or 'random' (default: random)")
+    parser.add_argument("--weights", default=None,
+                        help="Hugging Face Hub id, local checkpoint path, or 'random' (default: the model's "
+                             "published weights, as in `saf3r run`)")
+    parser.add_argument("--seed", type=int, default=None,
+                        help="seed of random-init weights (default: 0); the same command chooses the same heads")
     parser.add_argument("--calib", nargs="+", required=True, metavar="DIR",
                         help="calibration directories: image folders, ETH3D scenes or an ETH3D root")
     parser.add_argument("--sparsity", type=float, default=0.85, help="target sparsity (default: 0.85)")
@@ -32,11 +35,14 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     import torch
 
+    from saf3r_adapters import inference as I
     from saf3r_adapters.calibration import load_calibration
     from saf3r_adapters.errors import Saf3rError
     from saf3r_adapters.outputs import output_file
     from saf3r_adapters.profiler import profile_model
     from saf3r_adapters.registry import get_registry
+
+    from .run import announce_weights, seed_of
 
     if args.frames < 1:
         raise Saf3rError(f"--frames must be >= 1, got {args.frames}")
@@ -44,17 +50,20 @@ def run(args) -> int:
         device = torch.device(args.device or ("cuda" if torch.cuda.is_available() else "cpu"))
         dtype_name = args.dtype if args.dtype != "auto" else ("bf16" if device.type == "cuda" else "fp32")
         autocast = None if dtype_name == "fp32" else getattr(torch, DTYPES[dtype_name])
-        adapter = get_registry().adapter_for_model_name(args.model)
-        model = adapter.build(args.model, args.weights, device)
+        get_registry().adapter_for_model_name(args.model)  # an unknown model fails first
+        seed = seed_of(args)
+        adapter, model, weights = I.load_model(args.model, args.weights, device, seed)
+        announce_weights(args, weights, seed)
         scenes = load_calibration(adapter, model, args.calib, args.frames, args.resolution)
-        profile = profile_model(model, scenes, sparsity=args.sparsity, adapter=adapter, progress=not args.no_progress,
-                                backend=args.backend, autocast_dtype=autocast, description=scenes.description)
-        profile.provenance.update(weights=args.weights, device=str(device), dtype=dtype_name,
-                                  command="saf3r profile")
+        profile = profile_model(model, scenes, sparsity=args.sparsity, adapter=adapter,
+                                progress=not args.no_progress, backend=args.backend,
+                                autocast_dtype=autocast, description=scenes.description)
+        profile.provenance.update(weights=weights, pretrained=weights != "random", seed=seed, device=str(device),
+                                  dtype=dtype_name, command="saf3r profile")
         profile.save(temp)
     path = args.out
     search = profile.search
     print(f"wrote {path}: {profile.model}, {profile.num_layers} global layers x {profile.num_heads} heads, "
           f"sparsity {search['sparsity']:.3f} (target {search['sparsity_target']}) on "
-          f"{search['layout']['num_frames']} frames")
+          f"{search['layout']['num_frames']} frames; weights: {I.describe_weights(weights, seed)}")
     return 0

@@ -4,6 +4,7 @@ from __future__ import annotations
 import sys
 
 NAME = "run"
+DEFAULT_MAX_REPROJ_PX = 2.0  # saf3r_adapters.colmap_export's default, not imported here: --help stays torch-free
 HELP = ("reconstruct a scene from images with a sparse-attention profile; writes a point cloud (PLY), a scene with "
         "cameras (GLB), cameras (JSON) and depth/confidence (NPZ)")
 
@@ -23,7 +24,10 @@ def add_model_arguments(parser) -> None:
     parser.add_argument("--backend", choices=["auto", "reference", "fast"], default="auto",
                         help="sparse kernel backend (default: fast kernels on CUDA where available)")
     parser.add_argument("--warmup", type=int, default=None,
-                        help="untimed forwards before each timed one (default: 1 on CUDA, 0 on CPU)")
+                        help="untimed forwards before each timed one, on every path (default: 1)")
+    parser.add_argument("--seed", type=int, default=None,
+                        help="seed of random-init weights and of any sampling (default: 0); on CPU the same command "
+                             "gives the same numbers")
     parser.add_argument("--quiet", action="store_true", help="no progress messages on stderr")
 
 
@@ -43,6 +47,14 @@ def add_arguments(parser) -> None:
                              "report.png")
     parser.add_argument("--conf-percentile", type=float, default=40.0,
                         help="point cloud keeps pixels at or above this confidence percentile (default: 40)")
+    parser.add_argument("--export", nargs="+", choices=["colmap"], default=[], metavar="FORMAT",
+                        help="extra exports besides PLY/GLB/JSON/NPZ: 'colmap' writes colmap/ (cameras, images, "
+                             "points3D with multi-view tracks) through pycolmap")
+    parser.add_argument("--track-max-px", type=float, default=DEFAULT_MAX_REPROJ_PX,
+                        help="--export colmap: an observation joins a track when the point reprojects within this "
+                             f"many pixels of it, both ways (default: {DEFAULT_MAX_REPROJ_PX})")
+    parser.add_argument("--ba", action="store_true",
+                        help="--export colmap: bundle-adjust poses and points (pycolmap; intrinsics fixed)")
     add_model_arguments(parser)
 
 
@@ -51,9 +63,22 @@ def log(args, message: str) -> None:
         print(f"saf3r {args.command}: {message}", file=sys.stderr, flush=True)
 
 
-def weights_note(weights: str) -> str:
-    return ("random init (not pretrained: the reconstruction is not meaningful)" if weights == "random"
-            else weights)
+def seed_of(args) -> int:
+    """``--seed``, or the fixed default (:data:`saf3r_adapters.inference.DEFAULT_SEED`)."""
+    from saf3r_adapters.inference import DEFAULT_SEED
+
+    return DEFAULT_SEED if args.seed is None else args.seed
+
+
+def announce_weights(args, weights: str, seed: int) -> None:
+    """A random init is announced on stderr as soon as it is made (with --quiet, only the summary says so)."""
+    if weights == "random" and not getattr(args, "quiet", False):
+        print(f"saf3r {args.command}: note: weights are a RANDOM INIT (seed {seed}), not the published model; "
+              "outputs show the pipeline and timing, not the model's quality", file=sys.stderr, flush=True)
+
+
+def plural(count: int, noun: str) -> str:
+    return f"{count} {noun}{'' if count == 1 else 's'}"
 
 
 def deviation_parts(deviation: dict[str, float]) -> list[str]:
@@ -75,48 +100,72 @@ def run(args) -> int:
     from saf3r_adapters.exports import export_prediction
     from saf3r_adapters.metrics import prediction_deviation
     from saf3r_adapters.outputs import output_folder
+    from saf3r_adapters.registry import get_registry
     from saf3r_adapters.report import write_report
 
     if not 0 <= args.conf_percentile <= 100:
         raise Saf3rError(f"--conf-percentile must be in [0, 100], got {args.conf_percentile}")
+    if args.ba and "colmap" not in args.export:
+        raise Saf3rError("--ba adjusts the COLMAP export: add --export colmap")
+    if args.track_max_px <= 0:
+        raise Saf3rError(f"--track-max-px must be > 0, got {args.track_max_px}")
+    if "colmap" in args.export:
+        from saf3r_adapters.colmap_export import require_pycolmap
+
+        require_pycolmap()
+    get_registry().adapter_for_model_name(args.model)  # an unknown model fails before anything is announced
     images = I.list_images(args.images)
     device = I.resolve_device(args.device)
     dtype = I.resolve_dtype(args.dtype, device)
     warmup = I.default_warmup(device) if args.warmup is None else args.warmup
+    seed = seed_of(args)
     names = [p.name for p in images]
     with output_folder(args.out, args.overwrite, inputs=images) as stage:
         log(args, f"building {args.model} on {device}")
-        adapter, model, weights = I.load_model(args.model, args.weights, device)
+        adapter, model, weights = I.load_model(args.model, args.weights, device, seed)
+        announce_weights(args, weights, seed)
         profile = I.resolve_profile(args.profile, model, adapter)
-        log(args, f"preprocessing {len(images)} images")
+        log(args, f"preprocessing {plural(len(images), 'image')}")
         inputs = adapter.preprocess(model, images, args.resolution)
         progress = not args.quiet and sys.stderr.isatty()
         log(args, f"running with profile {args.profile}")
         main = I.run_model(adapter, model, inputs, profile, dtype, label=f"profile {args.profile}",
                            progress=progress, backend=args.backend, warmup=warmup)
-        summary = {"model": args.model, "weights": weights, "profile": args.profile, "images": names,
-                   "run": main.stats.to_dict()}
+        summary = {"model": args.model, "weights": weights, "pretrained": weights != "random", "seed": seed,
+                   "profile": args.profile, "images": names, "run": main.stats.to_dict()}
         summary["exports"] = export_prediction(stage, main.prediction, names, args.conf_percentile)
+        if "colmap" in args.export:
+            from saf3r_adapters.colmap_export import export_colmap
+
+            log(args, "writing the COLMAP model" + (" and bundle-adjusting it" if args.ba else ""))
+            summary["exports"]["colmap"] = export_colmap(stage, main.prediction, names, args.conf_percentile,
+                                                         args.track_max_px, ba=args.ba)
         profile.save(stage / "profile.yaml")
-        lines = [main.stats.summary()]
+        lines = [main.stats.summary(), *filter(None, [I.sparsity_note(profile, main.stats.layout)])]
+        if "colmap" in args.export:
+            colmap = summary["exports"]["colmap"]
+            lines.append(f"colmap/: {colmap['points3D']} points in tracks of mean length "
+                         f"{colmap['mean_track_length']:.2f} (>= 2 views within {args.track_max_px:g} px), mean "
+                         f"reprojection error {colmap['mean_reproj_px']:.3f} px"
+                         + (f", {colmap['mean_reproj_px_after_ba']:.3f} px after BA" if args.ba else ""))
         if args.compare_dense:
             log(args, "running the unpatched model (--compare-dense)")
             dense = I.run_model(adapter, model, inputs, None, dtype, progress=progress, warmup=warmup)
             (stage / "dense").mkdir()
             export_prediction(stage / "dense", dense.prediction, names, args.conf_percentile)
             deviation = prediction_deviation(main.prediction, dense.prediction)
-            speedup = dense.stats.seconds / main.stats.seconds
-            summary.update(dense=dense.stats.to_dict(), deviation=deviation, speedup=speedup)
-            lines += [dense.stats.summary(), f"speed-up {speedup:.2f}x",
-                      "sparse vs dense: " + ", ".join(deviation_parts(deviation))]
+            speedup_line = I.speedup_line(dense.stats, main.stats)
+            summary.update(dense=dense.stats.to_dict(), deviation=deviation,
+                           speedup=I.speedup(dense.stats, main.stats), speedup_measured=speedup_line)
+            lines += [dense.stats.summary(), speedup_line, "sparse vs dense: " + ", ".join(deviation_parts(deviation))]
             write_report(stage / "report.png", f"saf3r run: {args.model}, profile {args.profile}",
-                         f"weights: {weights_note(weights)}", profile, main.prediction.images,
+                         f"weights: {I.describe_weights(weights, seed)}", profile, main.prediction.images,
                          {"dense": dense.prediction.depth, "sparse": main.prediction.depth},
                          {"dense": dense.stats.seconds, "sparse": main.stats.seconds},
-                         [f"sparsity {100 * main.stats.sparsity:.1f}%", f"speed-up {speedup:.2f}x",
+                         [f"sparsity {100 * main.stats.sparsity:.1f}%", speedup_line,
                           "sparse vs dense:", *(f"  {part}" for part in deviation_parts(deviation))])
         (stage / "summary.json").write_text(json.dumps(summary, indent=1))
-    print(f"saf3r run: {args.model}, weights: {weights_note(weights)}, profile: {args.profile}")
+    print(f"saf3r run: {args.model}, weights: {I.describe_weights(weights, seed)}, profile: {args.profile}")
     for line in lines:
         print(f"  {line}")
     written = sorted(p.name for p in Path(args.out).expanduser().iterdir())

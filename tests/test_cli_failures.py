@@ -1,0 +1,160 @@
+"""How commands end when they do not succeed, and what they say about defaults: Ctrl-C and unexpected errors in one
+line with a clean --out, an unreachable Hub detected once without retries, `--help` without torch, `saf3r profile`
+defaulting to the published weights, random weights announced."""
+import socket
+import subprocess
+import sys
+import time
+
+import pytest
+
+import shared_data
+from saf3r_adapters import inference as I
+from saf3r_adapters.cli import EXIT_INTERRUPTED, main
+
+def da3_available() -> bool:
+    import importlib.util
+
+    return importlib.util.find_spec("depth_anything_3") is not None
+
+
+requires_da3 = pytest.mark.skipif(not da3_available(), reason="needs depth-anything-3 (pip install --no-deps)")
+
+
+@pytest.fixture
+def photos(tmp_path):
+    if not shared_data.KITCHEN.is_dir():
+        pytest.skip(f"test photos not found at {shared_data.KITCHEN} (set SAF3R_TEST_DATA)")
+    folder = tmp_path / "photos"
+    folder.mkdir()
+    for path in sorted(shared_data.KITCHEN.glob("*.jpg"))[:2]:
+        (folder / path.name).write_bytes(path.read_bytes())
+    return folder
+
+
+def run_args(photos, out):
+    return ["run", "--model", "da3-small", "--images", str(photos), "--weights", "random", "--out", str(out),
+            "--process-res", "70", "--device", "cpu", "--quiet"]
+
+
+@requires_da3
+def test_ctrl_c_is_one_line_exit_130_and_leaves_no_output(photos, tmp_path, monkeypatch, capsys):
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(I, "run_model", interrupted)
+    out = tmp_path / "out"
+    assert main(run_args(photos, out)) == EXIT_INTERRUPTED == 130
+    assert capsys.readouterr().err.splitlines() == ["saf3r run: interrupted (outputs left as they were)"]
+    assert not out.exists() and sorted(p.name for p in tmp_path.iterdir()) == ["photos"]
+
+
+@requires_da3
+def test_an_unexpected_failure_is_one_line_exit_1(photos, tmp_path, monkeypatch, capsys):
+    def broken(*args, **kwargs):
+        raise RuntimeError("CUDA out of memory.\nTried to allocate 2 GiB")
+
+    monkeypatch.setattr(I, "run_model", broken)
+    monkeypatch.delenv("SAF3R_TRACEBACK", raising=False)
+    assert main(run_args(photos, tmp_path / "out")) == 1
+    err = capsys.readouterr().err.splitlines()
+    assert err == ["saf3r run: failed: RuntimeError: CUDA out of memory. Tried to allocate 2 GiB "
+                   "(set SAF3R_TRACEBACK=1 for the traceback)"]
+    assert not (tmp_path / "out").exists()
+    monkeypatch.setenv("SAF3R_TRACEBACK", "1")
+    with pytest.raises(RuntimeError, match="CUDA out of memory"):
+        main(run_args(photos, tmp_path / "out"))
+
+
+def test_help_does_not_import_torch():
+    code = ("import sys; from saf3r_adapters.cli import build_parser; build_parser().format_help(); "
+            "import saf3r_adapters; saf3r_adapters.hookimpl; print('torch' in sys.modules)")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert result.stdout.strip() == "False"
+
+
+@requires_da3
+def test_an_unreachable_hub_is_probed_once_and_fails_fast(tmp_path, monkeypatch):
+    from huggingface_hub import constants
+
+    from saf3r_adapters import hub
+    from saf3r_adapters.errors import Saf3rError
+
+    probes = []
+
+    def refused(address, timeout):
+        probes.append((address, timeout))
+        raise OSError("Network is unreachable")
+
+    monkeypatch.setattr(socket, "create_connection", refused)
+    monkeypatch.setattr(constants, "HF_HUB_OFFLINE", False)
+    monkeypatch.setenv("HF_HUB_OFFLINE", "0")  # restored after the test, as is the constant
+    for variable in hub.PROXY_VARIABLES:
+        monkeypatch.delenv(variable, raising=False)
+    monkeypatch.setenv("HF_HUB_CACHE", str(tmp_path / "hf"))
+    monkeypatch.setattr(constants, "HF_HUB_CACHE", str(tmp_path / "hf"))
+    hub.hub_reachable.cache_clear()
+    try:
+        start = time.perf_counter()
+        for _ in range(2):
+            with pytest.raises(Saf3rError, match="not in the local Hugging Face cache and the Hub cannot be reached"):
+                I.load_model("da3-small", None, I.resolve_device("cpu"))
+        assert time.perf_counter() - start < 10  # no retry storm (huggingface_hub's back-off takes ~26 s)
+        assert len(probes) == 1 and probes[0][0][0] == "huggingface.co"
+        assert constants.HF_HUB_OFFLINE is True
+    finally:
+        hub.hub_reachable.cache_clear()
+
+
+def test_profile_defaults_to_the_published_weights(monkeypatch, tmp_path):
+    from saf3r_adapters.cli import build_parser
+
+    args = build_parser().parse_args(["profile", "--model", "da3-small", "--calib", "x", "--out", "p.yaml"])
+    assert args.weights is None and args.seed is None  # None: the adapter's hub id, as `saf3r run`
+    seen = []
+
+    class Stop(Exception):
+        pass
+
+    def load_model(model_name, weights, device, seed=0):
+        seen.append((model_name, weights, seed))
+        raise Stop
+
+    monkeypatch.setattr(I, "load_model", load_model)
+    monkeypatch.setenv("SAF3R_TRACEBACK", "1")  # main re-raises instead of printing one line
+    with pytest.raises(Stop):
+        main(["profile", "--model", "da3-small", "--calib", str(tmp_path), "--out", str(tmp_path / "p.yaml")])
+    assert seen == [("da3-small", None, 0)]
+
+
+@requires_da3
+def test_random_weights_are_announced_on_stderr(photos, tmp_path, capsys):
+    argv = [a for a in run_args(photos, tmp_path / "out") if a != "--quiet"]
+    assert main(argv) == 0
+    captured = capsys.readouterr()
+    assert "saf3r run: note: weights are a RANDOM INIT (seed 0)" in captured.err
+    assert "weights: RANDOM INIT (seed 0): not the published model" in captured.out
+    assert "preprocessing 2 images" in captured.err
+
+
+def test_unknown_model_is_reported_before_any_progress(photos, tmp_path, capsys):
+    assert main(["run", "--model", "vggt2", "--images", str(photos), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith("saf3r run: error: ") and "vggt2" in err[0]
+
+
+def test_inspect_says_a_profile_was_searched_on_random_weights(toy_model, tmp_path, capsys):
+    from toy_adapter import ToyAdapter
+
+    from saf3r_adapters import uniform_profile
+
+    profile = uniform_profile(toy_model, "stride", adapter=ToyAdapter(), stride=2)
+    profile.provenance.update(weights="random", seed=4, pretrained=False)
+    profile.save(tmp_path / "random.yaml")
+    profile.provenance.update(weights="depth-anything/DA3-SMALL", seed=0, pretrained=True)
+    profile.save(tmp_path / "trained.yaml")
+    assert main(["inspect", str(tmp_path / "random.yaml")]) == 0
+    assert ("searched on RANDOM-INIT weights (seed 4), not the published model"
+            in capsys.readouterr().out.splitlines()[2])
+    assert main(["inspect", str(tmp_path / "trained.yaml")]) == 0
+    assert "searched on weights depth-anything/DA3-SMALL" in capsys.readouterr().out
