@@ -179,8 +179,6 @@ class Adapter:
 
     def require_upstream(self) -> None:
         """Raise :class:`Saf3rError` naming the install command if an upstream package is missing."""
-        import importlib.util
-
         missing = self.missing_upstream()
         if missing:
             raise Saf3rError(f"{self.name}: upstream package(s) {', '.join(missing)} not installed; "

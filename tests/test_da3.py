@@ -5,7 +5,6 @@ import json
 import subprocess
 import sys
 import warnings
-from pathlib import Path
 
 import pytest
 import torch
@@ -14,8 +13,8 @@ import saf3r_adapters as saf3r
 from saf3r_adapters import Profile, Saf3rError
 from saf3r_adapters.registry import get_registry
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride,
-import shared_data
                            TokenLayout)
+import shared_data
 
 ADAPTER = get_registry().adapters.get("da3")
 if ADAPTER is None:

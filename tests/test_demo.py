@@ -58,22 +58,26 @@ def test_cameras_look_at_the_room_centre(scene):
 def test_demo_end_to_end(tmp_path):
     pytest.importorskip("depth_anything_3", reason="the demo runs DA3-small: pip install depth-anything-3 --no-deps")
     out = tmp_path / "demo"
-    done = subprocess.run([sys.executable, "-m", "saf3r_adapters.cli", "demo", "--out", str(out), "--device", "cpu"],
+    # a smaller scene than the default 8 views of 140x182: the same pipeline in a fraction of the time
+    done = subprocess.run([sys.executable, "-m", "saf3r_adapters.cli", "demo", "--out", str(out), "--device", "cpu",
+                           "--views", "4", "--height", "84", "--width", "112"],
                           capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr
     assert "Traceback" not in done.stderr
-    for name in ("report.png", "metrics.json", "profile.yaml", "scene/ground_truth.npz", "scene/images/view_07.png",
+    for name in ("report.png", "metrics.json", "profile.yaml", "scene/ground_truth.npz", "scene/images/view_03.png",
                  "dense/points.ply", "dense/scene.glb", "dense/cameras.json", "dense/depth.npz",
                  "sparse/points.ply", "sparse/scene.glb", "sparse/cameras.json", "sparse/depth.npz"):
         assert (out / name).is_file(), name
     assert (out / "report.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     metrics = json.loads((out / "metrics.json").read_text())
-    assert metrics["views"] == 8 and metrics["runs"]["sparse"]["sparsity"] > 0.5
+    assert metrics["views"] == 4 and metrics["runs"]["sparse"]["sparsity"] > 0.5
     assert metrics["runs"]["dense"]["sparsity"] == 0.0
     for run in ("dense", "sparse"):
         assert {"auc30", "auc03", "ate", "are", "rpe_trans", "rpe_rot", "abs_rel", "delta_1.25"} <= set(
             metrics["vs_ground_truth"][run])
     assert {"depth_abs_rel", "points_rel", "pose_rot_deg"} <= set(metrics["sparse_vs_dense"])
     if not metrics["pretrained"]:  # no weights in the local cache: said plainly
-        assert metrics["weights"] == "random" and "RANDOM INIT" in done.stdout
+        assert metrics["weights"] == "random" and "RANDOM INIT (seed 0)" in done.stdout
+        assert "note: weights are a RANDOM INIT" in done.stderr
+    assert "after 1 untimed warm-up forward(s) each" in metrics["speedup_measured"]
     assert not list(tmp_path.glob(".demo.partial-*"))

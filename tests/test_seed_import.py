@@ -2,7 +2,6 @@
 and load_profile telling the formats apart by content."""
 import collections
 import json
-from pathlib import Path
 
 import pytest
 import yaml

@@ -5,7 +5,6 @@ A test module subclasses :class:`UpstreamModelChecks` and sets the class attribu
 """
 from __future__ import annotations
 
-from pathlib import Path
 
 import pytest
 import torch
@@ -14,8 +13,8 @@ from torch import nn
 import saf3r_adapters as saf3r
 from saf3r_adapters import Adapter, Saf3rError
 from saf3r_adapters.testing import (ContractCase, PreparedCase, assert_layout_matches_positions,
-import shared_data
                                     assert_outputs_equal, recording_calls, relative_change)
+import shared_data
 
 SEED_PROFILES = shared_data.SEED_PROFILES
 """The original SAF3R profiles (not shipped: they carry no license); tests that need them skip without them."""
