@@ -68,7 +68,10 @@ def _load_file(path, model: nn.Module | None) -> Profile:
     return Profile.from_dict(data, where=str(path))
 
 
-def _hf_download(url: str) -> str:
+def _hf_download(url: str, offline_advice: str | None = None) -> str:
+    """The local path of ``hf://<org>/<repo>/<file>`` (downloaded or cached). ``offline_advice`` replaces the
+    default advice of the one-line error when it is neither cached nor reachable (a caller that needs the whole
+    repository says so)."""
     parts = url[len(HF_PREFIX):].split("/")
     if len(parts) < 3 or not all(parts):
         raise Saf3rError(f"{url}: expected hf://<org>/<repo>/<file in repo>")
@@ -82,8 +85,10 @@ def _hf_download(url: str) -> str:
     try:
         return hf_hub_download(repo_id=repo_id, filename=filename)
     except LocalEntryNotFoundError:
+        advice = offline_advice or (f"run `hf download {repo_id} {filename}` where there is network, or pass the "
+                                    "file's path")
         raise Saf3rError(f"{url}: not in the local Hugging Face cache and the Hub cannot be reached (offline or "
-                         "HF_HUB_OFFLINE=1); download the file where there is network and pass its path") from None
+                         f"HF_HUB_OFFLINE=1); {advice}") from None
     except (EntryNotFoundError, RepositoryNotFoundError) as exc:
         raise Saf3rError(f"{url}: not found on the Hugging Face Hub ({type(exc).__name__})") from None
     except OSError as exc:

@@ -69,8 +69,7 @@ class DA3Adapter(saf3r_adapters.Adapter):
     name = "da3"
     model_names = MODEL_NAMES
     requires = ("depth_anything_3", "einops", "omegaconf", "addict")
-    install_hint = ('pip install --no-deps depth-anything-3 && pip install einops omegaconf addict safetensors '
-                    '(or: pip install "saf3r[da3]")')
+    install_hint = 'pip install --no-deps depth-anything-3==0.1.1 && pip install einops omegaconf addict safetensors'
     hub_ids = {"da3-small": "depth-anything/DA3-SMALL", "da3-base": "depth-anything/DA3-BASE",
                "da3-large": "depth-anything/DA3-LARGE-1.1", "da3-giant": "depth-anything/DA3-GIANT-1.1",
                "da3nested-giant-large": "depth-anything/DA3NESTED-GIANT-LARGE-1.1"}
@@ -376,7 +375,9 @@ def _hub_file(repo_id: str, filename: str) -> str:
     from saf3r_adapters.loading import _hf_download
 
     try:
-        return _hf_download(f"hf://{repo_id}/{filename}")
+        return _hf_download(f"hf://{repo_id}/{filename}",
+                            offline_advice=f"run `hf download {repo_id}` (config.json and model.safetensors) where "
+                                           "there is network, or pass a local checkpoint path")
     except Saf3rError as exc:
         raise Saf3rError(f"DA3 weights {repo_id!r}: {exc}") from None
 

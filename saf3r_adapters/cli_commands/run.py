@@ -125,6 +125,8 @@ def run(args) -> int:
         adapter, model, weights = I.load_model(args.model, args.weights, device, seed)
         announce_weights(args, weights, seed)
         profile = I.resolve_profile(args.profile, model, adapter)
+        if args.compare_dense and I.is_dense(profile):
+            log(args, f"note: profile {args.profile!r} is all dense, so --compare-dense compares the model with itself")
         log(args, f"preprocessing {plural(len(images), 'image')}")
         inputs = adapter.preprocess(model, images, args.resolution)
         progress = not args.quiet and sys.stderr.isatty()
