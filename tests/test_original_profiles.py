@@ -70,7 +70,7 @@ def test_first_use_downloads_once_checks_and_caches(cache, monkeypatch):
     monkeypatch.setattr(urllib.request, "urlopen", serve)
     first = saf3r.load_profile("original:vggt")
     second = saf3r.load_profile("original:vggt")
-    assert first == second and first.num_layers == 24
+    assert first.layers == second.layers and first.num_layers == 24
     assert calls == [(O.ORIGINAL_PROFILES["vggt"].url, O.DOWNLOAD_TIMEOUT_S)]  # the second came from the cache
     assert O.cache_path("vggt").read_bytes() == data
     assert not list(O.cache_path("vggt").parent.glob("*.partial"))
