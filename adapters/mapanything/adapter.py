@@ -147,7 +147,8 @@ class MapAnythingAdapter(Adapter):
         except (Saf3rError, ImportError) as exc:
             # ImportError: mapanything installed without its dependencies (timm, torchvision, opencv, hydra-core).
             problem = exc if isinstance(exc, Saf3rError) else (
-                f"the mapanything package does not import ({exc}); {self.install_advice()}")
+                f"the mapanything package is installed but its full model does not import ({exc}); it needs the "
+                "upstream's own dependencies: pip install timm torchvision opencv-python-headless hydra-core")
             raise Saf3rError(f"cannot build {model_name!r} from {weights!r}: {problem}") from None
         from saf3r_adapters.weights import build_hub_model
 
