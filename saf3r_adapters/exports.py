@@ -148,13 +148,14 @@ def write_npz(path: Path, pred: Prediction, names: Sequence[str]) -> None:
 
 
 def export_prediction(out_dir: Path, pred: Prediction, names: Sequence[str], conf_percentile: float = 40.0,
-                      max_points: int = 2_000_000) -> dict[str, Any]:
+                      max_points: int = 2_000_000, seed: int = 0) -> dict[str, Any]:
     """Write every export of one prediction into ``out_dir`` (which must exist): ``points.ply``, ``scene.glb``,
-    ``cameras.json``, ``depth.npz``. Returns the file names and point-cloud statistics."""
+    ``cameras.json``, ``depth.npz``; ``seed`` drives the thinning to ``max_points``. Returns the file names and
+    point-cloud statistics."""
     if len(names) != pred.num_frames:
         raise ValueError(f"{len(names)} image names for {pred.num_frames} frames")
     out_dir = Path(out_dir)
-    cloud = confident_points(pred, conf_percentile, max_points)
+    cloud = confident_points(pred, conf_percentile, max_points, seed)
     transform = world_to_glb(cloud.points.astype(np.float64))
     write_ply(out_dir / EXPORT_FILES["ply"], cloud)
     write_glb(out_dir / EXPORT_FILES["glb"], pred, cloud, transform)

@@ -89,7 +89,7 @@ def run(args) -> int:
         names = [p.name for p in paths]
         for name, result in results.items():
             (stage / name).mkdir()
-            export_prediction(stage / name, result.prediction, names)
+            export_prediction(stage / name, result.prediction, names, seed=seed)
         dense, sparse = results["dense"], results["sparse"]
         speedup_line = I.speedup_line(dense.stats, sparse.stats)
         record = {

@@ -54,8 +54,11 @@ def run(args) -> int:
     from saf3r_adapters.datasets import evaluate_scene, load_scenes, summarize
     from saf3r_adapters.outputs import output_file
 
+    from saf3r_adapters.registry import get_registry
+
     out = Path(args.out or f"eval_{args.model}_{args.dataset}.json")
     with output_file(out, args.overwrite, inputs=[args.root]) as temp:
+        get_registry().adapter_for_model_name(args.model)  # an unknown model fails before any progress line
         scenes = load_scenes(args.dataset, args.root, args.scenes.split(",") if args.scenes else None, args.frames)
         device = I.resolve_device(args.device)
         dtype = I.resolve_dtype(args.dtype, device)

@@ -3,8 +3,9 @@ from __future__ import annotations
 
 import sys
 
+from saf3r_adapters.colmap_export import DEFAULT_MAX_REPROJ_PX  # numpy only: --help stays free of torch
+
 NAME = "run"
-DEFAULT_MAX_REPROJ_PX = 2.0  # saf3r_adapters.colmap_export's default, not imported here: --help stays torch-free
 HELP = ("reconstruct a scene from images with a sparse-attention profile; writes a point cloud (PLY), a scene with "
         "cameras (GLB), cameras (JSON) and depth/confidence (NPZ)")
 
@@ -135,7 +136,7 @@ def run(args) -> int:
                            progress=progress, backend=args.backend, warmup=warmup)
         summary = {"model": args.model, "weights": weights, "pretrained": weights != "random", "seed": seed,
                    "profile": args.profile, "images": names, "run": main.stats.to_dict()}
-        summary["exports"] = export_prediction(stage, main.prediction, names, args.conf_percentile)
+        summary["exports"] = export_prediction(stage, main.prediction, names, args.conf_percentile, seed=seed)
         if "colmap" in args.export:
             from saf3r_adapters.colmap_export import export_colmap
 
@@ -154,7 +155,7 @@ def run(args) -> int:
             log(args, "running the unpatched model (--compare-dense)")
             dense = I.run_model(adapter, model, inputs, None, dtype, progress=progress, warmup=warmup)
             (stage / "dense").mkdir()
-            export_prediction(stage / "dense", dense.prediction, names, args.conf_percentile)
+            export_prediction(stage / "dense", dense.prediction, names, args.conf_percentile, seed=seed)
             deviation = prediction_deviation(main.prediction, dense.prediction)
             speedup_line = I.speedup_line(dense.stats, main.stats)
             summary.update(dense=dense.stats.to_dict(), deviation=deviation,
