@@ -39,12 +39,14 @@ class UpstreamModelChecks:
         raise NotImplementedError
 
     @pytest.fixture(scope="class")
-    def tiny(self) -> PreparedCase:
-        return PreparedCase(ContractCase(self.adapter))
+    @classmethod
+    def tiny(cls) -> PreparedCase:
+        return PreparedCase(ContractCase(cls.adapter))
 
     @pytest.fixture(scope="class")
-    def full_size_model(self) -> nn.Module:
-        return self.adapter.build(self.model_name, "random", device="meta")
+    @classmethod
+    def full_size_model(cls) -> nn.Module:
+        return cls.adapter.build(cls.model_name, "random", device="meta")
 
     def test_output_keys(self, tiny):
         assert set(tiny.reference) == self.output_keys
