@@ -11,6 +11,8 @@ import numpy as np
 from .kind_style import kind_colour
 from .profile import Profile
 
+TEXT_COLUMNS = 52  # characters per line of the metrics panel at fontsize 6.5 (the metric table is 42 wide)
+
 def _profile_grid(ax, profile: Profile) -> None:
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch
@@ -94,6 +96,9 @@ def write_report(path: Path, title: str, note: str, profile: Profile, images: np
     ax.set_title("timing", fontsize=9)
     ax = fig.add_subplot(right[2])
     ax.axis("off")
-    ax.text(0, 1, "\n".join(lines), va="top", ha="left", fontsize=7, family="monospace")
+    # long lines (the speed-up with how it was measured) wrap inside the panel; indented continuation
+    wrapped = [part for line in "\n".join(lines).splitlines()
+               for part in (textwrap.wrap(line, TEXT_COLUMNS, subsequent_indent="  ") or [""])]
+    ax.text(0, 1, "\n".join(wrapped), va="top", ha="left", fontsize=6.5, family="monospace")
     fig.savefig(path, dpi=110)
     plt.close(fig)
