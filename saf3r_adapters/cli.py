@@ -30,6 +30,11 @@ EXIT_BROKEN_PIPE = 141  # 128 + SIGPIPE
 TRACEBACK_VARIABLE = "SAF3R_TRACEBACK"
 
 
+def one_line(message: str) -> str:
+    """``message`` with its line breaks (PyYAML's, a library's) joined by spaces."""
+    return " ".join(part.strip() for part in message.splitlines() if part.strip())
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run one subcommand. Every way it can end that is not success is one line on stderr: bad input (a
     :class:`Saf3rError`, exit 2), Ctrl-C (exit 130) or an unexpected failure (exit 1; ``SAF3R_TRACEBACK=1`` re-raises
@@ -39,7 +44,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args._run(args)
     except Saf3rError as exc:
-        print(f"{prefix}: error: {exc}", file=sys.stderr)
+        print(f"{prefix}: error: {one_line(str(exc))}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print(f"{prefix}: interrupted (outputs left as they were)", file=sys.stderr)
@@ -50,7 +55,7 @@ def main(argv: list[str] | None = None) -> int:
     except Exception as exc:
         if os.environ.get(TRACEBACK_VARIABLE, "") not in ("", "0"):
             raise
-        message = " ".join(str(exc).split()) or "(no message)"
+        message = one_line(str(exc)) or "(no message)"
         print(f"{prefix}: failed: {type(exc).__name__}: {message} (set {TRACEBACK_VARIABLE}=1 for the traceback)",
               file=sys.stderr)
         return EXIT_FAILED

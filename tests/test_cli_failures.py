@@ -158,3 +158,37 @@ def test_inspect_says_a_profile_was_searched_on_random_weights(toy_model, tmp_pa
             in capsys.readouterr().out.splitlines()[2])
     assert main(["inspect", str(tmp_path / "trained.yaml")]) == 0
     assert "searched on weights depth-anything/DA3-SMALL" in capsys.readouterr().out
+
+
+def test_a_multi_line_library_message_is_printed_as_one_line(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("layers: [unclosed\n  0: x\n")
+    assert main(["inspect", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("saf3r inspect: error: ")
+
+
+def test_github_only_upstreams_say_so_with_the_exact_command(monkeypatch, capsys):
+    from saf3r_adapters.errors import Saf3rError
+    from saf3r_vggt.adapter import VGGTAdapter
+
+    monkeypatch.setattr(VGGTAdapter, "missing_upstream", lambda self: ["vggt"])
+    advice = ('not on PyPI, only on GitHub (or pip install --no-deps a local clone); install with: pip install '
+              '--no-deps "vggt @ git+https://github.com/facebookresearch/vggt@44b3afbd1869d8bde4894dd8ea1e293112dd5eba"')
+    assert main(["doctor"]) == 0
+    assert f"vggt: missing vggt; {advice}" in capsys.readouterr().out.splitlines()
+    with pytest.raises(Saf3rError) as info:
+        VGGTAdapter().require_upstream()
+    assert str(info.value) == f"vggt: upstream package(s) vggt not installed; {advice}"
+
+
+def test_a_builtin_stride_profile_says_why_its_sparsity_is_lower_on_few_frames():
+    from saf3r_adapters import load_profile
+    from saf3r_kernels import TokenLayout
+
+    profile = load_profile("da3-small-stride-0.85")
+    few = TokenLayout(3, (9, 12), special_before=1)
+    note = I.sparsity_note(profile, few)
+    assert note.startswith(f"sparsity {100 * profile.sparsity(few, profile.head_dim):.1f}% here, 86.6% at the profile's "
+                           "reference input (128 frames of 378x504)")
+    assert I.sparsity_note(profile, TokenLayout(128, (27, 36), special_before=1)) is None
