@@ -34,15 +34,19 @@ class PointCloud:
     conf_threshold: float
 
 
-def confident_points(pred: Prediction, conf_percentile: float = 40.0, max_points: int = 2_000_000,
-                     seed: int = 0) -> PointCloud:
-    """Pixels whose confidence is at least the ``conf_percentile``-th percentile of the scene's confidences
-    (DA3's export default is 40) and whose depth and world point are finite (depth > 0), randomly thinned to
-    ``max_points`` (seeded)."""
+def confident_mask(pred: Prediction, conf_percentile: float = 40.0) -> tuple[np.ndarray, float]:
+    """``([S, H, W] bool, threshold)``: pixels whose confidence is at least the ``conf_percentile``-th percentile
+    of the scene's confidences (DA3's export default is 40) and whose depth and world point are finite (depth > 0)."""
     valid = np.isfinite(pred.depth) & (pred.depth > 0) & np.isfinite(pred.world_points).all(axis=-1)
     valid &= np.isfinite(pred.conf)
     threshold = float(np.percentile(pred.conf[valid], conf_percentile)) if valid.any() else float("inf")
-    keep = valid & (pred.conf >= threshold)
+    return valid & (pred.conf >= threshold), threshold
+
+
+def confident_points(pred: Prediction, conf_percentile: float = 40.0, max_points: int = 2_000_000,
+                     seed: int = 0) -> PointCloud:
+    """The pixels of :func:`confident_mask`, randomly thinned to ``max_points`` (seeded)."""
+    keep, threshold = confident_mask(pred, conf_percentile)
     frame = np.broadcast_to(np.arange(pred.num_frames, dtype=np.int32)[:, None, None], keep.shape)[keep]
     cloud = PointCloud(points=pred.world_points[keep].astype(np.float32), colors=pred.images[keep],
                        conf=pred.conf[keep].astype(np.float32), frame=frame, conf_threshold=threshold)
@@ -144,13 +148,14 @@ def write_npz(path: Path, pred: Prediction, names: Sequence[str]) -> None:
 
 
 def export_prediction(out_dir: Path, pred: Prediction, names: Sequence[str], conf_percentile: float = 40.0,
-                      max_points: int = 2_000_000) -> dict[str, Any]:
+                      max_points: int = 2_000_000, seed: int = 0) -> dict[str, Any]:
     """Write every export of one prediction into ``out_dir`` (which must exist): ``points.ply``, ``scene.glb``,
-    ``cameras.json``, ``depth.npz``. Returns the file names and point-cloud statistics."""
+    ``cameras.json``, ``depth.npz``; ``seed`` drives the thinning to ``max_points``. Returns the file names and
+    point-cloud statistics."""
     if len(names) != pred.num_frames:
         raise ValueError(f"{len(names)} image names for {pred.num_frames} frames")
     out_dir = Path(out_dir)
-    cloud = confident_points(pred, conf_percentile, max_points)
+    cloud = confident_points(pred, conf_percentile, max_points, seed)
     transform = world_to_glb(cloud.points.astype(np.float64))
     write_ply(out_dir / EXPORT_FILES["ply"], cloud)
     write_glb(out_dir / EXPORT_FILES["glb"], pred, cloud, transform)

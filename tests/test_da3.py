@@ -5,7 +5,6 @@ import json
 import subprocess
 import sys
 import warnings
-from pathlib import Path
 
 import pytest
 import torch
@@ -15,6 +14,7 @@ from saf3r_adapters import Profile, Saf3rError
 from saf3r_adapters.registry import get_registry
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride,
                            TokenLayout)
+import shared_data
 
 ADAPTER = get_registry().adapters.get("da3")
 if ADAPTER is None:
@@ -26,7 +26,7 @@ if _missing:
 
 OUTPUT_KEYS = ("depth", "depth_conf", "extrinsics", "intrinsics")
 FRAMES, IMAGE_HW, GRID = 4, (56, 70), (4, 5)  # non-square grid
-SEED_PROFILES = Path(__file__).resolve().parents[1].parent / "shared" / "reference" / "seed-profiles"
+SEED_PROFILES = shared_data.SEED_PROFILES
 # Max |Δ| / max |dense| of depth and depth confidence under the sparse profiles below: measured on these seeded
 # random-init models at 0.0004 .. 0.0017; the bound leaves headroom for BLAS differences across machines.
 MAX_RELATIVE_CHANGE = 0.02

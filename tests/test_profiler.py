@@ -22,8 +22,9 @@ from saf3r_adapters.synthetic import planted_scene
 from saf3r_kernels import (AnchorFrame, Dense, DinoTopK, KernelContext, KernelSpec, LayerPlan, QProbeTopK,
                            Stride, TokenLayout, run_layer)
 from toy_adapter import ToyAdapter
+import shared_data
 
-KITCHEN = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "kitchen"
+KITCHEN = shared_data.KITCHEN
 VGGT_128 = TokenLayout(128, (37, 37), special_before=5)
 
 

@@ -5,7 +5,6 @@ A test module subclasses :class:`UpstreamModelChecks` and sets the class attribu
 """
 from __future__ import annotations
 
-from pathlib import Path
 
 import pytest
 import torch
@@ -15,8 +14,9 @@ import saf3r_adapters as saf3r
 from saf3r_adapters import Adapter, Saf3rError
 from saf3r_adapters.testing import (ContractCase, PreparedCase, assert_layout_matches_positions,
                                     assert_outputs_equal, recording_calls, relative_change)
+import shared_data
 
-SEED_PROFILES = Path(__file__).resolve().parents[1].parent / "shared" / "reference" / "seed-profiles"
+SEED_PROFILES = shared_data.SEED_PROFILES
 """The original SAF3R profiles (not shipped: they carry no license); tests that need them skip without them."""
 
 
@@ -39,12 +39,14 @@ class UpstreamModelChecks:
         raise NotImplementedError
 
     @pytest.fixture(scope="class")
-    def tiny(self) -> PreparedCase:
-        return PreparedCase(ContractCase(self.adapter))
+    @classmethod
+    def tiny(cls) -> PreparedCase:
+        return PreparedCase(ContractCase(cls.adapter))
 
     @pytest.fixture(scope="class")
-    def full_size_model(self) -> nn.Module:
-        return self.adapter.build(self.model_name, "random", device="meta")
+    @classmethod
+    def full_size_model(cls) -> nn.Module:
+        return cls.adapter.build(cls.model_name, "random", device="meta")
 
     def test_output_keys(self, tiny):
         assert set(tiny.reference) == self.output_keys
