@@ -11,12 +11,13 @@ from .adapter import Adapter, Anchor, AttnSite, DinoTap
 from .errors import Saf3rError
 from .hookspecs import hookimpl
 from .loading import builtin_profiles, load_profile, uniform_profile
+from .parallel import HeadParallel
 from .patching import PatchHandle, patch
 from .profile import Profile
 from .profiler import profile_model
 from .registry import get_registry
 
 __all__ = [
-    "Adapter", "Anchor", "AttnSite", "DinoTap", "PatchHandle", "Profile", "Saf3rError", "builtin_profiles",
+    "Adapter", "Anchor", "AttnSite", "DinoTap", "HeadParallel", "PatchHandle", "Profile", "Saf3rError", "builtin_profiles",
     "get_registry", "hookimpl", "load_profile", "patch", "profile_model", "uniform_profile",
 ]

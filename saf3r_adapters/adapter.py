@@ -13,6 +13,7 @@ from saf3r_kernels import TokenLayout
 from .errors import Saf3rError
 
 if TYPE_CHECKING:
+    from .parallel import FramePlan
     from .prediction import Prediction
 
 Attend = Callable[[torch.Tensor, torch.Tensor, torch.Tensor], torch.Tensor]
@@ -116,6 +117,12 @@ class Adapter:
         from .attention import dinov2_attention_forward
 
         return dinov2_attention_forward(site.module, attend)
+
+    def frame_parallel(self, model: nn.Module) -> "FramePlan":
+        """How ``model`` runs on a shard of its frames under head parallelism
+        (:class:`~saf3r_adapters.parallel.FramePlan`: input split, output gather, and hooks for what is not
+        frame-local). Adapters without one cannot be patched with ``parallel=``."""
+        raise Saf3rError(f"adapter {self.name!r} does not support head parallelism (no frame_parallel plan)")
 
     def reference_layout(self, model_name: str, num_frames: int = 128) -> TokenLayout:
         """The token layout of ``num_frames`` images of ``reference_image_hw[model_name]`` (the architecture is

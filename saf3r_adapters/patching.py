@@ -68,7 +68,7 @@ class PatchHandle:
                              "tap; use source='qk'")
         if tap is not None:
             self._hooks.append(tap.module.register_forward_hook(
-                lambda module, args, output: self._set_dino(tap.select(output, self._require_context().layout))))
+                lambda module, args, output: self._set_dino(tap.select(output, self._frames_layout()))))
         anchor = self.adapter.anchor(self.model)
         if anchor.kind == "per_input" and anchor.capture is not None:
             module, read = anchor.capture
@@ -90,6 +90,10 @@ class PatchHandle:
                              f"{type(self.adapter.layout_module(self.model)).__name__}, so saf3r does not know the "
                              "token layout; call the patched model itself")
         return self._context
+
+    def _frames_layout(self) -> TokenLayout:
+        """The layout of the frames this process runs (all of them here; a shard under head parallelism)."""
+        return self._require_context().layout
 
     def _set_dino(self, features: torch.Tensor) -> None:
         self._require_context().dino_features = features
@@ -137,7 +141,7 @@ class PatchHandle:
 
 
 def patch(model: nn.Module, profile: Any, *, adapter: Adapter | str | None = None,
-          backend: str = "auto") -> PatchHandle:
+          backend: str = "auto", parallel: "HeadParallel | None" = None) -> PatchHandle:
     """Patch the global attention of ``model`` (this instance only) with ``profile``.
 
     Args:
@@ -146,6 +150,8 @@ def patch(model: nn.Module, profile: Any, *, adapter: Adapter | str | None = Non
         adapter: the adapter (or its name) to use instead of resolving it from the model.
         backend: ``"auto"`` (fast kernels on CUDA where available, else the PyTorch reference), ``"reference"``,
             or ``"fast"`` (CUDA only; error where a kind has no fast kernel).
+        parallel: a :class:`~saf3r_adapters.parallel.HeadParallel` to run the global attention head-parallel over
+            its process group (every rank calls the model with the same full input; see :mod:`.parallel`).
     Returns:
         A :class:`PatchHandle`; ``handle.remove()`` or ``with patch(...):`` restores the model.
     """
@@ -155,4 +161,8 @@ def patch(model: nn.Module, profile: Any, *, adapter: Adapter | str | None = Non
     if isinstance(adapter, str):
         adapter = registry.adapter(adapter)
     adapter = adapter or registry.resolve(model)
+    if parallel is not None:
+        from .parallel import ParallelPatchHandle
+
+        return ParallelPatchHandle(model, adapter, load_profile(profile, model), backend, parallel)
     return PatchHandle(model, adapter, load_profile(profile, model), backend)

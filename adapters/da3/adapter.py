@@ -170,6 +170,23 @@ class DA3Adapter(saf3r_adapters.Adapter):
 
         return Anchor("per_input", frame=0, capture=(vit.blocks[alt_start - 2], read))
 
+    def frame_parallel(self, model: nn.Module):
+        """Whole-sequence reference-view selection, the reference camera token and the refused inputs under head
+        parallelism; see :mod:`.parallel`."""
+        from depth_anything_3.model.da3 import DepthAnything3Net
+
+        from .parallel import DA3FramePlan
+
+        if not isinstance(model, DepthAnything3Net):
+            raise Saf3rError(f"DA3 head parallelism takes a DepthAnything3Net (the any-view net), not "
+                             f"{type(model).__name__}")
+        vit = model.backbone.pretrained
+        alt_start = _alt_start(vit)
+        if alt_start < 2:
+            raise Saf3rError(f"{self.model_identity(model)}: alt_start={alt_start}: the reference view is selected on "
+                             "the patch embedding, which no module outputs")
+        return DA3FramePlan(model, vit, alt_start)
+
     def attention_forward(self, site: AttnSite, attend) -> Callable:
         """DA3's ``Attention.forward(x, pos=None, attn_mask=None)`` is DINOv2-style (qkv, LayerNorm q/k norms,
         RoPE, SDPA, proj), so the default replacement fits; ``attn_mask`` (never set by DA3's own forward) has no

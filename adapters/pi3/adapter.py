@@ -76,6 +76,15 @@ class Pi3Adapter(Adapter):
 
         return forward
 
+    def frame_parallel(self, model: nn.Module):
+        """π³ is frame-local outside its global blocks (the same register tokens for every frame, per-frame point,
+        confidence and camera decoders), so head parallelism only splits ``imgs`` and gathers the outputs."""
+        from saf3r_adapters.parallel import FramePlan
+
+        plan = FramePlan()
+        plan.images_arg = "imgs"  # Pi3.forward(imgs)
+        return plan
+
     def preprocess(self, model: nn.Module, image_paths, resolution: int | None = None) -> tuple[tuple, dict]:
         """``load_images_as_tensor``'s rule (``resolution`` = ``PIXEL_LIMIT``, pixels per frame, default 255000);
         see :mod:`.io`."""

@@ -66,6 +66,13 @@ class VGGTAdapter(Adapter):
     def anchor(self, model: nn.Module) -> Anchor:
         return Anchor("static", 0)
 
+    def frame_parallel(self, model: nn.Module):
+        """Frame-0 camera/register tokens and the cross-frame camera head under head parallelism; see
+        :mod:`.parallel`."""
+        from .parallel import VGGTFramePlan
+
+        return VGGTFramePlan()
+
     def preprocess(self, model: nn.Module, image_paths, resolution: int | None = None) -> tuple[tuple, dict]:
         """``load_and_preprocess_images(mode="crop")``'s rule (``resolution`` = the width, default 518); see
         :mod:`.io`."""

@@ -1,0 +1,77 @@
+"""Head-parallel exactness cases, run in every process of a gloo group (``tests/test_parallel.py`` spawns them).
+
+Each process builds the same seeded tiny model, runs the single-process patch as the reference and the
+head-parallel patch on the same input, and checks that the outputs match.
+"""
+from __future__ import annotations
+
+import os
+
+import torch
+import torch.distributed as dist
+
+import saf3r_adapters as saf3r
+from saf3r_adapters import Profile, registry
+from saf3r_kernels import AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride
+
+MIXED_KERNELS = [Stride(stride=3), DinoTopK(topk=2, source="qk"), QProbeTopK(stride=4), DinoTopK(topk=2),
+                 AnchorFrame(), OwnFrame(), BroadcastAnchor(), Dense(), Skip(),
+                 DinoTopK(topk=3, source="qk", mode="block", block=4), Stride(stride=2, offset=1)]
+"""Rotated over the heads of every layer: every kind, both DINO-Top-K index sources, the q·k index shared across
+layers and heads of different ranks."""
+
+TOLERANCE = dict(rtol=1e-4, atol=1e-5)
+"""fp32 on CPU: the kernels' floor (1e-5) on top of reordered float sums (the frame shards change the matmul
+batch sizes of every frame-local layer)."""
+
+
+def mixed_profile(model, adapter) -> Profile:
+    sites = adapter.global_sites(model)
+    heads = sites[0].num_heads
+    layers = [[MIXED_KERNELS[(layer * heads + h) % len(MIXED_KERNELS)] for h in range(heads)]
+              for layer in range(len(sites))]
+    return Profile(adapter=adapter.name, model=adapter.model_identity(model), num_heads=heads, layers=layers,
+                   head_dim=sites[0].head_dim)
+
+
+def run_case(adapter_name: str, profile_kind: str, num_frames: int, image_hw=(28, 42), batch: int = 1):
+    adapter = registry.get_registry().adapter(adapter_name)
+    torch.manual_seed(0)
+    model = adapter.tiny()
+    args, kwargs = adapter.example_inputs(model, num_frames, image_hw, batch)
+    prof = (saf3r.uniform_profile(model, "dense", adapter=adapter) if profile_kind == "dense"
+            else mixed_profile(model, adapter))
+    with torch.no_grad():
+        with saf3r.patch(model, prof, adapter=adapter) as handle:
+            expected = model(*args, **kwargs)
+            expected_anchor = handle.last_anchor
+        with saf3r.patch(model, prof, adapter=adapter, parallel=saf3r.HeadParallel()) as handle:
+            got = model(*args, **kwargs)
+    compare(expected, got, f"{adapter_name}/{profile_kind}/S={num_frames}")
+    if expected_anchor is not None:
+        assert torch.equal(handle.last_anchor, expected_anchor), (handle.last_anchor, expected_anchor)
+    return handle
+
+
+def compare(expected, got, where):
+    if isinstance(expected, torch.Tensor):
+        torch.testing.assert_close(got, expected, **TOLERANCE, msg=lambda m: f"{where}: {m}")
+    elif isinstance(expected, dict):
+        assert set(got) == set(expected), (where, set(got) ^ set(expected))
+        for key in expected:
+            compare(expected[key], got[key], f"{where}.{key}")
+    elif isinstance(expected, (list, tuple)):
+        assert len(got) == len(expected), where
+        for i, (e, g) in enumerate(zip(expected, got)):
+            compare(e, g, f"{where}[{i}]")
+
+
+def worker(rank: int, world: int, port: int, cases: list[tuple]) -> None:
+    os.environ.update(MASTER_ADDR="127.0.0.1", MASTER_PORT=str(port))
+    torch.set_num_threads(1)
+    dist.init_process_group("gloo", rank=rank, world_size=world)
+    try:
+        for case in cases:
+            run_case(*case)
+    finally:
+        dist.destroy_process_group()
