@@ -147,6 +147,8 @@ class RunStats:
     dtype: str
     device: str
     kernel_counts: dict[str, int] = field(default_factory=dict)
+    head_share: list[float] | None = None
+    """Head-parallel runs: each rank's share of the global-attention FLOPs (its heads)."""
 
     def summary(self) -> str:
         layout = self.layout
@@ -162,7 +164,7 @@ class RunStats:
         return {"label": self.label, "num_frames": self.num_frames, "sparsity": self.sparsity,
                 "seconds": self.seconds, "peak_memory_bytes": self.peak_memory_bytes,
                 "memory_kind": self.memory_kind, "dtype": self.dtype, "device": self.device,
-                "kernel_counts": self.kernel_counts,
+                "kernel_counts": self.kernel_counts, **({"head_share": self.head_share} if self.head_share else {}),
                 "layout": None if layout is None else {
                     "num_frames": layout.num_frames, "grid": list(layout.grid),
                     "tokens_per_frame": layout.tokens_per_frame, "num_tokens": layout.num_tokens}}
@@ -210,13 +212,16 @@ def default_warmup(device: torch.device) -> int:
 
 def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], profile: Profile | None,
               dtype: torch.dtype = torch.float32, label: str | None = None, progress: bool = False,
-              backend: str = "auto", warmup: int = 0) -> RunResult:
+              backend: str = "auto", warmup: int = 0, parallel=None) -> RunResult:
     """The timed forward of ``model`` on ``inputs`` (from :meth:`Adapter.preprocess`), after ``warmup`` untimed
     ones, patched with ``profile`` (None: the unpatched upstream model), under autocast to ``dtype`` unless fp32,
     in inference mode.
 
     Returns the :class:`Prediction` and :class:`RunStats` of the timed forward (CUDA synchronized; peak memory of
     the timed forward on CUDA).
+
+    ``parallel`` (a :class:`~saf3r_adapters.parallel.HeadParallel`): run head-parallel over its process group; the
+    unpatched model cannot, so ``profile=None`` then runs the all-dense profile (the same SDPA per head).
     """
     if warmup < 0:
         raise Saf3rError(f"warm-up runs must be >= 0, got {warmup}")
@@ -224,7 +229,12 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
     label = label or ("dense (unpatched)" if profile is None else f"profile {profile.model}")
     args, kwargs = _to_device(inputs, device)
     layout: list[TokenLayout] = []
-    handle = patch(model, profile, adapter=adapter, backend=backend) if profile is not None else None
+    if parallel is not None and profile is None:
+        from .loading import uniform_profile
+
+        profile = uniform_profile(model, "dense", adapter=adapter)
+    handle = (patch(model, profile, adapter=adapter, backend=backend, parallel=parallel)
+              if profile is not None else None)
     layout_hook = None
     if handle is None:  # the patch records the layout itself; unpatched, ask the adapter from the same hook point
         layout_hook = adapter.layout_module(model).register_forward_pre_hook(
@@ -245,6 +255,7 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
         seconds = time.perf_counter() - start
         if handle is not None:
             layout.append(handle.last_layout)
+        head_share = handle.assignment.share() if parallel is not None else None
         prediction = adapter.predictions(model, outputs, (args, kwargs))
     finally:
         if handle is not None:
@@ -261,5 +272,5 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
     sparsity = profile.sparsity(seen, profile.head_dim) if profile is not None and seen is not None else 0.0
     counts = dict(profile.counts()) if profile is not None else {}
     stats = RunStats(label, prediction.num_frames, seen, sparsity, seconds, int(peak), kind, dtype_name(dtype),
-                     str(device), counts)
+                     str(device), counts, head_share)
     return RunResult(prediction, stats)

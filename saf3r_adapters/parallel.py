@@ -245,8 +245,12 @@ class HeadParallel:
         self.world = dist.get_world_size(self.group)
         self.time_collectives = time_collectives
 
+    @property
+    def backend(self) -> str:
+        return str(dist.get_backend(self.group))
+
     def __repr__(self):
-        return f"HeadParallel(rank {self.rank} of {self.world}, backend {dist.get_backend(self.group)})"
+        return f"HeadParallel(rank {self.rank} of {self.world}, {self.backend})"
 
 
 class ParallelRun:
@@ -515,3 +519,37 @@ class _Timer:
             if self.cuda:
                 torch.cuda.synchronize()
             self.seconds += time.perf_counter() - self._start
+
+
+# ---- launching ------------------------------------------------------------------------------------------------------
+def init_from_env(device: torch.device) -> tuple[HeadParallel, torch.device]:
+    """The process group of a ``torchrun`` launch (``RANK``, ``WORLD_SIZE``, ``LOCAL_RANK``, the rendezvous in the
+    environment): NCCL with this process's GPU (``cuda:LOCAL_RANK``) when ``device`` is CUDA, else gloo. Returns
+    the :class:`HeadParallel` over the world and the device this process uses."""
+    if device.type == "cuda":
+        device = torch.device("cuda", int(os.environ.get("LOCAL_RANK", "0")))
+        torch.cuda.set_device(device)
+    if not dist.is_initialized():
+        if device.type == "cuda":
+            dist.init_process_group("nccl", device_id=device)
+        else:
+            dist.init_process_group("gloo")
+    return HeadParallel(), device
+
+
+def broadcast_module(module: nn.Module, parallel: HeadParallel, src: int = 0) -> None:
+    """Copy rank ``src``'s parameters and buffers to every rank (e.g. randomly initialized weights, which differ
+    per process)."""
+    root = dist.get_global_rank(parallel.group, src) if parallel.group is not dist.group.WORLD else src
+    with torch.no_grad():
+        for tensor in list(module.parameters()) + list(module.buffers()):
+            dist.broadcast(tensor.data, root, group=parallel.group)
+
+
+def torchrun_command(nproc: int, argv: list[str]) -> list[str]:
+    """The command that runs ``saf3r <argv>`` head-parallel over ``nproc`` local processes (``torchrun
+    --standalone``)."""
+    import sys
+
+    return [sys.executable, "-m", "torch.distributed.run", "--standalone", f"--nproc-per-node={nproc}",
+            "-m", "saf3r_adapters.cli", *argv]

@@ -34,7 +34,10 @@ def mixed_profile(model, adapter) -> Profile:
                    head_dim=sites[0].head_dim)
 
 
-def run_case(adapter_name: str, profile_kind: str, num_frames: int, image_hw=(28, 42), batch: int = 1):
+def run_case(adapter_name: str, profile_kind: str, num_frames: int, image_hw=(28, 42), batch: int = 1,
+             group=None):
+    """Single-process vs head-parallel (over ``group``) outputs of the tiny ``adapter_name`` model; returns the
+    parallel patch handle."""
     adapter = registry.get_registry().adapter(adapter_name)
     torch.manual_seed(0)
     model = adapter.tiny()
@@ -45,7 +48,7 @@ def run_case(adapter_name: str, profile_kind: str, num_frames: int, image_hw=(28
         with saf3r.patch(model, prof, adapter=adapter) as handle:
             expected = model(*args, **kwargs)
             expected_anchor = handle.last_anchor
-        with saf3r.patch(model, prof, adapter=adapter, parallel=saf3r.HeadParallel()) as handle:
+        with saf3r.patch(model, prof, adapter=adapter, parallel=saf3r.HeadParallel(group)) as handle:
             got = model(*args, **kwargs)
     compare(expected, got, f"{adapter_name}/{profile_kind}/S={num_frames}")
     if expected_anchor is not None:
@@ -66,12 +69,29 @@ def compare(expected, got, where):
             compare(e, g, f"{where}[{i}]")
 
 
-def worker(rank: int, world: int, port: int, cases: list[tuple]) -> None:
+def worker(rank: int, world: int, port: int, world_cases: list[tuple], pair_cases: list[list[tuple]]) -> None:
+    """``world_cases`` over all ranks, then the ranks in pairs (0-1, 2-3, ...), pair i running ``pair_cases[i]``
+    over its own process group."""
     os.environ.update(MASTER_ADDR="127.0.0.1", MASTER_PORT=str(port))
-    torch.set_num_threads(1)
+    torch.set_num_threads(1)  # the test machine's cores are shared by all ranks
     dist.init_process_group("gloo", rank=rank, world_size=world)
     try:
-        for case in cases:
+        for case in world_cases:
             run_case(*case)
+        pairs = [dist.new_group([r, r + 1]) for r in range(0, world, 2)]  # every rank creates every group
+        for case in pair_cases[rank // 2]:
+            run_case(*case, group=pairs[rank // 2])
+    finally:
+        dist.destroy_process_group()
+
+
+if __name__ == "__main__":  # under torchrun: python -m torch.distributed.run ... tests/parallel_cases.py ADAPTER KIND S
+    import sys
+
+    dist.init_process_group("gloo")
+    try:
+        handle = run_case(sys.argv[1], sys.argv[2], int(sys.argv[3]))
+        print(f"rank {dist.get_rank()} of {dist.get_world_size()}: outputs match; shard {handle.last_shard.bounds}, "
+              f"share {[round(x, 3) for x in handle.assignment.share()]}", flush=True)
     finally:
         dist.destroy_process_group()

@@ -43,6 +43,10 @@ def add_arguments(parser) -> None:
                              "report.png")
     parser.add_argument("--conf-percentile", type=float, default=40.0,
                         help="point cloud keeps pixels at or above this confidence percentile (default: 40)")
+    parser.add_argument("--nproc", type=int, default=None, metavar="N",
+                        help="run head-parallel over N local processes (one GPU each on CUDA): re-launches itself "
+                             "under torchrun --standalone. Under torchrun (multi-node: --nnodes, --rdzv-endpoint) "
+                             "the processes come from the launcher and --nproc is not needed")
     add_model_arguments(parser)
 
 
@@ -66,42 +70,97 @@ def deviation_parts(deviation: dict[str, float]) -> list[str]:
     return parts
 
 
+def without_option(argv: list[str], name: str) -> list[str]:
+    """``argv`` without ``name VALUE`` / ``name=VALUE``."""
+    out, skip = [], False
+    for i, arg in enumerate(argv):
+        if skip:
+            skip = False
+        elif arg == name:
+            skip = True
+        elif not arg.startswith(name + "="):
+            out.append(arg)
+    return out
+
+
 def run(args) -> int:
+    import os
+    import subprocess
+
+    from saf3r_adapters import inference as I
+    from saf3r_adapters.errors import Saf3rError
+
+    if not 0 <= args.conf_percentile <= 100:
+        raise Saf3rError(f"--conf-percentile must be in [0, 100], got {args.conf_percentile}")
+    if args.nproc is not None and args.nproc < 1:
+        raise Saf3rError(f"--nproc must be >= 1, got {args.nproc}")
+    if args.nproc is not None and args.nproc > 1 and "WORLD_SIZE" not in os.environ:
+        from saf3r_adapters.parallel import torchrun_command
+
+        return subprocess.call(torchrun_command(args.nproc, without_option(args._argv, "--nproc")))
+    images = I.list_images(args.images)
+    device = I.resolve_device(args.device)
+    if int(os.environ.get("WORLD_SIZE", "1")) == 1:
+        return run_on(args, images, device, None)
+    # under torchrun: head-parallel over all its processes
+    import torch.distributed as dist
+
+    from saf3r_adapters.parallel import init_from_env
+
+    parallel, device = init_from_env(device)
+    try:
+        return run_on(args, images, device, parallel)
+    finally:
+        dist.destroy_process_group()
+
+
+def run_on(args, images, device, parallel) -> int:
+    """``saf3r run`` on ``device``; with ``parallel`` (a HeadParallel), rank 0 writes and the others compute."""
+    import contextlib
     import json
     from pathlib import Path
 
     from saf3r_adapters import inference as I
-    from saf3r_adapters.errors import Saf3rError
     from saf3r_adapters.exports import export_prediction
     from saf3r_adapters.metrics import prediction_deviation
     from saf3r_adapters.outputs import output_folder
     from saf3r_adapters.report import write_report
 
-    if not 0 <= args.conf_percentile <= 100:
-        raise Saf3rError(f"--conf-percentile must be in [0, 100], got {args.conf_percentile}")
-    images = I.list_images(args.images)
-    device = I.resolve_device(args.device)
+    writer = parallel is None or parallel.rank == 0  # one process writes --out; the others only compute
     dtype = I.resolve_dtype(args.dtype, device)
     warmup = I.default_warmup(device) if args.warmup is None else args.warmup
     names = [p.name for p in images]
-    with output_folder(args.out, args.overwrite, inputs=images) as stage:
-        log(args, f"building {args.model} on {device}")
+    folder = output_folder(args.out, args.overwrite, inputs=images) if writer else contextlib.nullcontext()
+    with folder as stage:
+        log(args, f"building {args.model} on {device}" + (f" ({parallel})" if parallel else ""))
         adapter, model, weights = I.load_model(args.model, args.weights, device)
+        if parallel is not None and weights == "random":  # each process drew its own: use rank 0's everywhere
+            from saf3r_adapters.parallel import broadcast_module
+
+            broadcast_module(model, parallel)
         profile = I.resolve_profile(args.profile, model, adapter)
         log(args, f"preprocessing {len(images)} images")
         inputs = adapter.preprocess(model, images, args.resolution)
         progress = not args.quiet and sys.stderr.isatty()
         log(args, f"running with profile {args.profile}")
         main = I.run_model(adapter, model, inputs, profile, dtype, label=f"profile {args.profile}",
-                           progress=progress, backend=args.backend, warmup=warmup)
+                           progress=progress, backend=args.backend, warmup=warmup, parallel=parallel)
+        if not writer:
+            if args.compare_dense:
+                I.run_model(adapter, model, inputs, None, dtype, warmup=warmup, parallel=parallel)
+            return 0
         summary = {"model": args.model, "weights": weights, "profile": args.profile, "images": names,
                    "run": main.stats.to_dict()}
+        if parallel is not None:
+            summary["parallel"] = {"world": parallel.world, "backend": parallel.backend,
+                                   "head_share": main.stats.head_share}
         summary["exports"] = export_prediction(stage, main.prediction, names, args.conf_percentile)
         profile.save(stage / "profile.yaml")
         lines = [main.stats.summary()]
         if args.compare_dense:
             log(args, "running the unpatched model (--compare-dense)")
-            dense = I.run_model(adapter, model, inputs, None, dtype, progress=progress, warmup=warmup)
+            dense = I.run_model(adapter, model, inputs, None, dtype, progress=progress, warmup=warmup,
+                                parallel=parallel)
             (stage / "dense").mkdir()
             export_prediction(stage / "dense", dense.prediction, names, args.conf_percentile)
             deviation = prediction_deviation(main.prediction, dense.prediction)

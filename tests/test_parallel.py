@@ -1,0 +1,163 @@
+"""Head-parallel global attention (saf3r_adapters.parallel): frame shards, the LPT head assignment, and outputs equal
+to the single-process run on 2 and 4 gloo processes (tiny VGGT, π³, DA3; dense and mixed profiles; odd frame counts,
+uneven shards, batch 2) and through `saf3r run` across two torchrun "nodes"."""
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+import torch.distributed as dist
+
+import parallel_cases
+import saf3r_adapters as saf3r
+from saf3r_adapters import Profile, Saf3rError
+from saf3r_adapters.cli_commands.run import without_option
+from saf3r_adapters.parallel import FrameShard, assign_heads, qk_index_sources, torchrun_command
+from saf3r_kernels import Dense, DinoTopK, Skip, Stride, TokenLayout
+
+REPO = Path(__file__).resolve().parents[1]
+KITCHEN = REPO.parent / "shared" / "data" / "kitchen"
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+# ---- frame shards and head assignment (no processes) -----------------------------------------------------------------
+def test_frame_shards_are_contiguous_and_as_even_as_possible():
+    shards = [FrameShard(r, 4, 7) for r in range(4)]
+    assert shards[0].bounds == (0, 2, 4, 6, 7)
+    assert [(s.start, s.stop) for s in shards] == [(0, 2), (2, 4), (4, 6), (6, 7)]
+    x = torch.arange(2 * 7).view(2, 7)
+    assert torch.cat([s.local(x) for s in shards], 1).equal(x)
+    assert FrameShard(1, 2, 3).sizes == [2, 1]
+
+
+def test_fewer_frames_than_ranks_is_refused():
+    with pytest.raises(Saf3rError, match="at least 4 frames"):
+        FrameShard(0, 4, 3)
+
+
+def test_heads_go_longest_first_to_the_least_loaded_rank_not_in_blocks():
+    lay = TokenLayout(4, (3, 3), special_before=1)
+    # contiguous blocks would give rank 0 both dense heads and rank 1 both strided ones
+    prof = Profile(adapter="toy", model="toy", num_heads=4, head_dim=8,
+                   layers=[[Dense(), Dense(), Stride(stride=4), Stride(stride=4)],
+                           [Skip(), Stride(stride=2), Dense(), Skip()]])
+    assignment = assign_heads(prof, lay, 8, 2)
+    assert assignment.heads[0] == ((0, 2), (1, 3))
+    assert assignment.heads[1] == ((2,), (0, 1, 3))  # per-rank head counts differ
+    assert assignment.imbalance() > 1.0  # layer 1 cannot be split evenly: a dense head outweighs a stride-2 one
+    dense, strided = Dense().flops(lay, 8), Stride(stride=4).flops(lay, 8)
+    assert assignment.flops[0] == (dense + strided, dense + strided)
+    assert sum(assignment.share()) == pytest.approx(1.0)
+    record = assignment.to_dict()
+    assert record["layers"][1]["heads"] == [[2], [0, 1, 3]] and record["world"] == 2
+
+
+def test_every_head_is_assigned_once_and_loads_are_near_even():
+    lay = TokenLayout(9, (5, 7), special_before=5)
+    specs = parallel_cases.MIXED_KERNELS
+    prof = Profile(adapter="toy", model="toy", num_heads=16, head_dim=16,
+                   layers=[[specs[(layer + h) % len(specs)] for h in range(16)] for layer in range(6)])
+    for world in (2, 4, 8):
+        assignment = assign_heads(prof, lay, 16, world)
+        for layer, heads in enumerate(assignment.heads):
+            assert sorted(h for rank in heads for h in rank) == list(range(16)), (world, layer)
+        # LPT bound: the busiest rank carries at most the mean plus the largest head
+        for layer, loads in enumerate(assignment.flops):
+            biggest = max(s.flops(lay, 16) for s in prof.layers[layer])
+            assert max(loads) <= sum(loads) / world + biggest
+        assert assignment == assign_heads(prof, lay, 16, world)  # the same on every rank
+
+
+def test_qk_index_comes_from_the_first_layer_and_lowest_head_using_it():
+    prof = Profile(adapter="toy", model="toy", num_heads=3, head_dim=8,
+                   layers=[[Dense(), DinoTopK(topk=2), Dense()],
+                           [Dense(), DinoTopK(topk=2, source="qk", mode="block"), DinoTopK(topk=2, source="qk")],
+                           [DinoTopK(topk=2, source="qk"), DinoTopK(topk=5, source="qk"), Dense()]])
+    assert qk_index_sources(prof) == {2: (1, 1), 5: (2, 1)}
+
+
+def test_head_parallel_needs_a_process_group():
+    assert not dist.is_initialized()
+    with pytest.raises(Saf3rError, match="init_process_group"):
+        saf3r.HeadParallel()
+
+
+def test_adapter_without_frame_plan_is_refused(toy_registry, toy_model):
+    dist.init_process_group("gloo", store=dist.HashStore(), rank=0, world_size=1)
+    try:
+        with pytest.raises(Saf3rError, match="does not support head parallelism"):
+            saf3r.patch(toy_model, saf3r.uniform_profile(toy_model, "dense"), parallel=saf3r.HeadParallel())
+        assert "forward" not in vars(toy_model.global_blocks[0].attn)
+    finally:
+        dist.destroy_process_group()
+
+
+# ---- exactness on 2 and 4 processes ------------------------------------------------------------------------------------
+WORLD_CASES = [("vggt", "mixed", 5), ("pi3", "mixed", 6, (28, 42), 2), ("da3", "mixed", 7)]
+"""Over 4 ranks: shards 2+1+1+1, 2+2+1+1 (batch 2), 2+2+2+1."""
+PAIR_CASES = [[("vggt", "dense", 3), ("pi3", "dense", 3), ("da3", "dense", 4)],
+              [("vggt", "mixed", 3, (28, 42), 2), ("pi3", "mixed", 5, (42, 28)), ("da3", "mixed", 5, (28, 42), 2)]]
+"""Over two 2-rank groups of the same 4 processes at once (odd frame counts: shards 2+1, 3+2)."""
+
+
+def test_outputs_equal_the_single_process_run_on_4_and_2_ranks():
+    pytest.importorskip("vggt")
+    pytest.importorskip("pi3")
+    pytest.importorskip("depth_anything_3")
+    torch.multiprocessing.spawn(parallel_cases.worker, args=(4, free_port(), WORLD_CASES, PAIR_CASES), nprocs=4)
+
+
+# ---- saf3r run under torchrun, two nodes ---------------------------------------------------------------------------------
+def test_run_cli_across_two_torchrun_nodes_matches_one_process(tmp_path):
+    pytest.importorskip("depth_anything_3")
+    if not KITCHEN.is_dir():
+        pytest.skip(f"test photos not found at {KITCHEN}")
+    from saf3r_adapters.cli import main
+    from saf3r_da3.adapter import DA3Adapter
+
+    images = tmp_path / "images"
+    images.mkdir()
+    for path in sorted(KITCHEN.glob("*.jpg"))[:3]:
+        shutil.copy(path, images / path.name)
+    torch.manual_seed(0)
+    weights = tmp_path / "da3-small.pt"
+    torch.save(DA3Adapter().build("da3-small", "random").state_dict(), weights)
+    common = ["run", "--model", "da3-small", "--images", str(images), "--weights", str(weights), "--profile",
+              "uniform:qprobe_topk,stride=3", "--process-res", "126", "--device", "cpu", "--quiet"]
+    assert main(common + ["--out", str(tmp_path / "single")]) == 0
+
+    port = free_port()
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    nodes = [subprocess.Popen([sys.executable, "-m", "torch.distributed.run", "--nnodes", "2", "--node-rank", str(i),
+                               "--nproc-per-node", "1", "--rdzv-backend", "c10d",
+                               "--rdzv-endpoint", f"127.0.0.1:{port}", "-m", "saf3r_adapters.cli", *common,
+                               "--out", str(tmp_path / "two_nodes")],
+                              env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+             for i in range(2)]
+    logs = [node.communicate(timeout=120)[0] for node in nodes]
+    assert [node.returncode for node in nodes] == [0, 0], "\n".join(logs)
+    summary = json.loads((tmp_path / "two_nodes" / "summary.json").read_text())
+    assert summary["parallel"]["world"] == 2 and summary["parallel"]["backend"] == "gloo"
+    assert sum(summary["parallel"]["head_share"]) == pytest.approx(1.0)
+    single, parallel = (np.load(tmp_path / name / "depth.npz") for name in ("single", "two_nodes"))
+    for key in ("depth", "conf"):
+        np.testing.assert_allclose(parallel[key], single[key], rtol=1e-4, atol=1e-5, err_msg=key)
+
+
+def test_nproc_relaunches_under_torchrun_without_the_option():
+    argv = ["run", "--model", "vggt", "--nproc", "4", "--images", "x", "--nproc=2", "--out", "o"]
+    assert without_option(argv, "--nproc") == ["run", "--model", "vggt", "--images", "x", "--out", "o"]
+    command = torchrun_command(4, ["run", "--out", "o"])
+    assert command[1:] == ["-m", "torch.distributed.run", "--standalone", "--nproc-per-node=4", "-m",
+                           "saf3r_adapters.cli", "run", "--out", "o"]
