@@ -197,7 +197,8 @@ class FramePlan:
     def split(self, args: tuple, kwargs: dict, run: "ParallelRun") -> tuple[tuple, dict]:
         """The model's arguments for this rank's frames."""
         images = self.images(args, kwargs)
-        local = run.shard.local(images, self.frame_dim(images))
+        # Images may stay on the host (the full input on every GPU costs S·3·H·W·4 bytes each): only the shard moves.
+        local = run.shard.local(images, self.frame_dim(images)).to(run.device)
         if len(args) > self.images_pos:
             return args[:self.images_pos] + (local,) + args[self.images_pos + 1:], kwargs
         return args, {**kwargs, self.images_arg: local}
@@ -232,11 +233,18 @@ class HeadParallel:
 
     Args:
         group: the process group; every rank of it runs the same model on the same input.
+        outputs: ``"all"``: every rank returns the outputs of all frames (all-gathered, in input order);
+            ``"shard"``: each rank returns its own frames' outputs only (no gather; at thousands of frames the
+            full dense outputs cost tens of GB per GPU), ``handle.last_frames`` ``[B, S_r]`` says which input
+            frames they are.
         time_collectives: measure the wall time of the attention all-to-alls (``handle.comm_seconds``); on CUDA
             this synchronizes around each one, so use it to measure, not to run fast.
     """
 
-    def __init__(self, group: dist.ProcessGroup | None = None, time_collectives: bool = False):
+    def __init__(self, group: dist.ProcessGroup | None = None, outputs: str = "all", time_collectives: bool = False):
+        if outputs not in ("all", "shard"):
+            raise Saf3rError(f"HeadParallel: outputs must be 'all' or 'shard', got {outputs!r}")
+        self.outputs = outputs
         if not dist.is_available() or not dist.is_initialized():
             raise Saf3rError("HeadParallel needs an initialized torch.distributed process group: call "
                              "torch.distributed.init_process_group() (e.g. under torchrun) first")
@@ -260,10 +268,17 @@ class ParallelRun:
     global blocks (DA3), else None; outputs gathered with ``inverse_order=True`` are put back in input order.
     """
 
-    def __init__(self, parallel: HeadParallel, shard: FrameShard):
-        self.parallel, self.shard = parallel, shard
+    def __init__(self, parallel: HeadParallel, shard: FrameShard, device: torch.device):
+        self.parallel, self.shard, self.device = parallel, shard, device
         self.frame_order: torch.Tensor | None = None
         self.anchor: torch.Tensor | None = None
+
+    def local_frames(self) -> torch.Tensor:
+        """``[B, S_r]`` input frame index of each of this rank's sequence positions (``B`` = 1 unless the model
+        reorders frames per batch element)."""
+        if self.frame_order is not None:
+            return self.frame_order[:, self.shard.start:self.shard.stop].cpu()
+        return torch.arange(self.shard.start, self.shard.stop)[None]
 
     def gather_frames(self, x: torch.Tensor, dim: int = 1, inverse_order: bool = False) -> torch.Tensor:
         """All ranks' frames of ``x`` (this rank's along ``dim``), concatenated in sequence order; with
@@ -334,6 +349,7 @@ class ParallelPatchHandle(PatchHandle):
     rank runs its shard of the frames (``last_shard``). Attributes beyond :class:`PatchHandle`'s:
 
     - ``assignment``: the :class:`HeadAssignment` of the latest input (``assignment.share()``: each rank's share);
+    - ``last_frames``: with ``HeadParallel(outputs="shard")``, ``[B, S_r]`` input frames of this rank's outputs;
     - ``comm_seconds``: wall time of the attention all-to-alls of the latest forward (``time_collectives``).
     """
 
@@ -342,6 +358,7 @@ class ParallelPatchHandle(PatchHandle):
         self.frame_plan = adapter.frame_parallel(model)
         self.assignment: HeadAssignment | None = None
         self.last_shard: FrameShard | None = None
+        self.last_frames: torch.Tensor | None = None
         self.comm_seconds = 0.0
         self._run: ParallelRun | None = None
         self._local_layout: TokenLayout | None = None
@@ -361,7 +378,8 @@ class ParallelPatchHandle(PatchHandle):
     def _split_input(self, module, args, kwargs):
         self.frame_plan.check(args, kwargs)
         shard = FrameShard(self.parallel.rank, self.parallel.world, self.frame_plan.num_frames(args, kwargs))
-        self.last_shard, self._run, self.comm_seconds = shard, ParallelRun(self.parallel, shard), 0.0
+        device = next(self.model.parameters()).device
+        self.last_shard, self._run, self.comm_seconds = shard, ParallelRun(self.parallel, shard, device), 0.0
         return self.frame_plan.split(args, kwargs, self._run)
 
     def _gather_output(self, module, args, output):
@@ -369,6 +387,10 @@ class ParallelPatchHandle(PatchHandle):
         if run is None or output is None:  # the forward failed: always_call hooks still run
             return None
         self.last_anchor = run.anchor if run.anchor is not None else self.last_anchor
+        if self.parallel.outputs == "shard":
+            self.last_frames = run.local_frames()
+            return output
+        self.last_frames = None
         return self.frame_plan.gather(output, run)
 
     def _require_run(self) -> ParallelRun:

@@ -12,6 +12,7 @@ import torch.distributed as dist
 
 import saf3r_adapters as saf3r
 from saf3r_adapters import Profile, registry
+from saf3r_adapters.parallel import map_tensors
 from saf3r_kernels import AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride
 
 MIXED_KERNELS = [Stride(stride=3), DinoTopK(topk=2, source="qk"), QProbeTopK(stride=4), DinoTopK(topk=2),
@@ -35,9 +36,10 @@ def mixed_profile(model, adapter) -> Profile:
 
 
 def run_case(adapter_name: str, profile_kind: str, num_frames: int, image_hw=(28, 42), batch: int = 1,
-             group=None):
-    """Single-process vs head-parallel (over ``group``) outputs of the tiny ``adapter_name`` model; returns the
-    parallel patch handle."""
+             shard_outputs: bool = False, group=None):
+    """Single-process vs head-parallel (over ``group``) outputs of the tiny ``adapter_name`` model; with
+    ``shard_outputs`` also ``HeadParallel(outputs="shard")``'s outputs against the expected ones of its frames.
+    Returns the parallel patch handle."""
     adapter = registry.get_registry().adapter(adapter_name)
     torch.manual_seed(0)
     model = adapter.tiny()
@@ -50,9 +52,17 @@ def run_case(adapter_name: str, profile_kind: str, num_frames: int, image_hw=(28
             expected_anchor = handle.last_anchor
         with saf3r.patch(model, prof, adapter=adapter, parallel=saf3r.HeadParallel(group)) as handle:
             got = model(*args, **kwargs)
-    compare(expected, got, f"{adapter_name}/{profile_kind}/S={num_frames}")
+    where = f"{adapter_name}/{profile_kind}/S={num_frames}"
+    compare(expected, got, where)
     if expected_anchor is not None:
         assert torch.equal(handle.last_anchor, expected_anchor), (handle.last_anchor, expected_anchor)
+    if shard_outputs:
+        with torch.no_grad(), saf3r.patch(model, prof, adapter=adapter,
+                                          parallel=saf3r.HeadParallel(group, outputs="shard")) as shard_handle:
+            got = model(*args, **kwargs)
+        frames = shard_handle.last_frames.expand(batch, -1)  # [B, S_r] input frames of this rank's outputs
+        rows = torch.arange(batch)[:, None]
+        compare(map_tensors(expected, lambda x: x[rows, frames]), got, where + " (shard)")
     return handle
 
 
