@@ -162,3 +162,27 @@ def test_nproc_relaunches_under_torchrun_without_the_option():
     command = torchrun_command(4, ["run", "--out", "o"])
     assert command[1:] == ["-m", "torch.distributed.run", "--standalone", "--nproc-per-node=4", "-m",
                            "saf3r_adapters.cli", "run", "--out", "o"]
+
+
+# ---- the GPU benchmark, in its CPU mode --------------------------------------------------------------------------------
+def test_dist_bench_runs_on_cpu_and_writes_every_measure(tmp_path):
+    pytest.importorskip("vggt")
+    out = tmp_path / "dist.json"
+    result = subprocess.run([sys.executable, "-m", "torch.distributed.run", "--standalone", "--nproc-per-node", "2",
+                             str(REPO / "benchmarks" / "dist_bench.py"), "--tiny", "--device", "cpu", "--frames", "3",
+                             "--profile", "uniform:stride,stride=2", "--out", str(out)],
+                            env={**os.environ, "OMP_NUM_THREADS": "1"}, capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr[-3000:]
+    record = json.loads(out.read_text())
+    assert record["meta"]["world"] == 2 and record["meta"]["nccl_nvls_enable"] == "0"
+    runs = {run["config"]: run for run in record["runs"]}
+    assert set(runs) == {"saf3r", "dense", "single-saf3r", "single-dense"}
+    assert all(run["status"] == "ok" and run["frames"] == 3 for run in runs.values())
+    for label in ("saf3r", "dense"):
+        run = runs[label]
+        assert len(run["ranks"]) == 2 and [r["shard"] for r in run["ranks"]] == [[0, 2, 3]] * 2
+        assert sum(run["ranks"][0]["head_share"]) == pytest.approx(1.0)
+        assert 0 < run["comm_share_max"] < 1 and run["latency_s"] > 0
+        assert run["scaling_efficiency"] == pytest.approx(run["single_latency_s"] / (2 * run["latency_s"]))
+    assert runs["single-saf3r"]["world"] == 1 and len(runs["single-saf3r"]["ranks"]) == 1
+    assert "speedup_vs_dense" in runs["saf3r"]

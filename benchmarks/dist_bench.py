@@ -1,0 +1,300 @@
+"""Multi-GPU benchmark: random-init VGGT-1B, head-parallel global attention (saf3r_adapters.parallel) over N GPUs.
+
+Launched by torchrun, one process per GPU (NCCL; ``NCCL_NVLS_ENABLE=0`` is set by saf3r before NCCL starts)::
+
+    torchrun --standalone --nproc-per-node 2 benchmarks/dist_bench.py --out $OUT/dist_2.json \\
+        --profile .upstream/seed-profiles/vggt.json --upstream-path .upstream      # S = 1000
+    torchrun --standalone --nproc-per-node 4 benchmarks/dist_bench.py --out $OUT/dist_4.json ...  # S = 2000
+    torchrun --standalone --nproc-per-node 8 benchmarks/dist_bench.py --out $OUT/dist_8.json ...  # S = 4000
+
+Default frame count: 500 per GPU (1000 on 2, 2000 on 4, 4000 on 8); ``--frames`` takes others. At each S, after one
+warm-up forward of every configuration at ``--warmup-frames``:
+
+- ``saf3r``: the profile (``--profile``, default the original SAF3R VGGT profile), head-parallel over all ranks;
+- ``dense``: the all-dense profile through the same head-parallel path (each head's full SDPA on the full
+  sequence, Ulysses-style), the dense baseline of the same run. torch's own context parallelism
+  (``torch.distributed.tensor.experimental.context_parallel``, ring attention) is not wired into the models: it
+  shards SDPA's sequence, which the frame-sharded global blocks would have to hand it as DTensors;
+- ``single-saf3r`` / ``single-dense`` (``--single-max-frames``, default 1000): the same profile on rank 0 alone,
+  without parallelism, while the other ranks wait — the 1-GPU time at the same S for the scaling efficiency
+  ``T_1 / (N · T_N)``; recorded as ``oom`` where one GPU does not fit.
+
+Each parallel run does ``--repeats`` timed forwards (median) and then one more with ``time_collectives`` (every
+attention all-to-all synchronized and timed), which gives the all-to-all share ``comm_s / latency_s`` of that
+forward. Per rank: latency, peak memory (``max_memory_allocated``), all-to-all seconds, its FLOP share of the
+head assignment (LPT by ``spec.flops``). VGGT runs on its lean path (bf16 kept layers) in every configuration.
+Outputs stay on their rank (``HeadParallel(outputs="shard")``): the gathered dense outputs of 4000 frames alone
+would take ~30 GB per GPU. Images are made on the host; each rank moves only its shard to its GPU.
+
+The JSON (``--out``, written by rank 0) is rewritten after every run, so a run cut short keeps what it measured.
+
+CPU smoke test (tiny random VGGT, gloo)::
+
+    torchrun --standalone --nproc-per-node 2 benchmarks/dist_bench.py --tiny --device cpu --frames 3 \\
+        --profile uniform:stride,stride=2 --out /tmp/dist.json
+"""
+from __future__ import annotations
+
+import argparse
+import gc
+import json
+import os
+import platform
+import sys
+import time
+from contextlib import ExitStack, nullcontext
+from datetime import timedelta
+from pathlib import Path
+
+import torch
+import torch.distributed as dist
+
+FRAMES_PER_GPU = 500
+TINY_IMAGE_HW = (28, 42)
+
+
+def log(message: str) -> None:
+    if dist.get_rank() == 0:
+        print(message, file=sys.stderr, flush=True)
+
+
+def synchronize(device: torch.device) -> None:
+    if device.type == "cuda":
+        torch.cuda.synchronize(device)
+
+
+def is_oom(exc: BaseException) -> bool:
+    return isinstance(exc, torch.OutOfMemoryError) or "out of memory" in str(exc).lower()
+
+
+def build(args, device: torch.device, parallel):
+    """``(adapter, model)``: VGGT-1B (or the tiny VGGT), random init, rank 0's weights on every rank."""
+    import saf3r_adapters as saf3r
+    from saf3r_adapters.parallel import broadcast_module
+
+    adapter = saf3r.get_registry().adapter_for_model_name("vggt")
+    torch.manual_seed(0)
+    model = (adapter.tiny().to(device) if args.tiny else adapter.build("vggt", "random", device=device)).eval()
+    broadcast_module(model, parallel)
+    return adapter, model
+
+
+def measure(model, adapter, profile, frames: int, image_hw, args, parallel, repeats: int) -> dict:
+    """Timed forwards of ``model`` patched with ``profile`` on ``frames`` random host images; head-parallel over
+    ``parallel``'s group, or (``parallel`` None) on this rank alone. This rank's record."""
+    import saf3r_adapters as saf3r
+
+    device = args.device
+    torch.manual_seed(frames)  # the same input on every rank
+    (images,), kwargs = adapter.example_inputs(model, frames, image_hw)  # on the host
+    if parallel is None:
+        images = images.to(device)
+    autocast = torch.autocast(device.type, dtype=args.dtype) if args.dtype != torch.float32 else nullcontext()
+    record: dict = {"status": "ok"}
+    seconds = []
+    gc.collect()
+    if device.type == "cuda":
+        torch.cuda.empty_cache()
+        torch.cuda.reset_peak_memory_stats(device)
+        record["memory_before_bytes"] = torch.cuda.memory_allocated(device)
+    runs = [(False, repeats)] + ([(True, 1)] if parallel is not None else [])
+    for timed_comm, count in runs:
+        head_parallel = (None if parallel is None else
+                         saf3r.HeadParallel(parallel.group, outputs="shard", time_collectives=timed_comm))
+        with ExitStack() as stack:
+            handle = stack.enter_context(saf3r.patch(model, profile, adapter=adapter, backend=args.backend,
+                                                     parallel=head_parallel))
+            for _ in range(count):
+                if parallel is not None:
+                    dist.barrier(group=parallel.group)  # every rank starts together: the slowest sets the pace
+                synchronize(device)
+                start = time.perf_counter()
+                with torch.inference_mode(), autocast:
+                    output = model(images, **kwargs)
+                synchronize(device)
+                elapsed = time.perf_counter() - start
+                del output
+                if timed_comm:
+                    record.update(comm_timed_latency_s=elapsed, comm_s=handle.comm_seconds,
+                                  comm_share=handle.comm_seconds / elapsed)
+                else:
+                    seconds.append(elapsed)
+            if parallel is not None and not timed_comm:
+                record.update(shard=list(handle.last_shard.bounds), head_share=handle.assignment.share(),
+                              head_imbalance=handle.assignment.imbalance())
+    if device.type == "cuda":
+        record["peak_memory_bytes"] = torch.cuda.max_memory_allocated(device)
+        record["peak_reserved_bytes"] = torch.cuda.max_memory_reserved(device)
+    record.update(seconds=seconds, latency_s=sorted(seconds)[(len(seconds) - 1) // 2])
+    return record
+
+
+def run_config(label: str, profile, frames: int, args, adapter, model, parallel, warmup: bool) -> dict:
+    """One configuration at ``frames`` on every rank; returns rank 0's view: ``ranks`` (every rank's record) and
+    the summary (slowest rank's latency, largest peak memory, largest all-to-all share)."""
+    single = label.startswith("single-")
+    record: dict = {"config": label, "frames": frames, "world": 1 if single else parallel.world}
+    mine = None
+    if not single or parallel.rank == 0:
+        try:
+            mine = measure(model, adapter, profile, frames, args.image_hw, args, None if single else parallel,
+                           1 if warmup else args.repeats)
+        except Exception as exc:  # noqa: BLE001  (out of memory is a result; anything else raises)
+            if not is_oom(exc):
+                raise
+            mine = {"status": "oom", "error": str(exc).splitlines()[0]}
+            gc.collect()
+            if args.device.type == "cuda":
+                torch.cuda.empty_cache()
+    ranks = [None] * parallel.world
+    dist.all_gather_object(ranks, mine, group=parallel.group)
+    ranks = [r for r in ranks if r is not None]
+    record["ranks"] = ranks
+    if all(r["status"] == "ok" for r in ranks):
+        record.update(status="ok", latency_s=max(r["latency_s"] for r in ranks))
+        if "peak_memory_bytes" in ranks[0]:
+            record["peak_memory_bytes_max"] = max(r["peak_memory_bytes"] for r in ranks)
+        if "comm_share" in ranks[0]:
+            record["comm_share_max"] = max(r["comm_share"] for r in ranks)
+            record["comm_share_mean"] = sum(r["comm_share"] for r in ranks) / len(ranks)
+    else:
+        record["status"] = "oom"
+    return record
+
+
+def add_efficiency(runs: list[dict]) -> None:
+    """Scaling efficiency ``T_1 / (N · T_N)`` of each parallel run against the single-GPU run of the same S and
+    profile, where that one ran."""
+    for run in runs:
+        if run["config"].startswith("single-") or run.get("status") != "ok":
+            continue
+        single = next((r for r in runs if r["config"] == f"single-{run['config']}" and r["frames"] == run["frames"]
+                       and r.get("status") == "ok"), None)
+        if single is not None:
+            run["single_latency_s"] = single["latency_s"]
+            run["speedup_vs_single"] = single["latency_s"] / run["latency_s"]
+            run["scaling_efficiency"] = run["speedup_vs_single"] / run["world"]
+    for run in runs:
+        if run["config"] == "saf3r" and run.get("status") == "ok":
+            dense = next((r for r in runs if r["config"] == "dense" and r["frames"] == run["frames"]
+                          and r.get("status") == "ok"), None)
+            if dense is not None:
+                run["speedup_vs_dense"] = dense["latency_s"] / run["latency_s"]
+
+
+def environment(args, parallel) -> dict:
+    meta = {"world": parallel.world, "backend": parallel.backend, "torch": torch.__version__,
+            "python": platform.python_version(), "argv": sys.argv[1:], "tiny": args.tiny,
+            "kernel_backend": args.backend, "nccl_nvls_enable": os.environ.get("NCCL_NVLS_ENABLE"),
+            "precision": ("fp32" if args.dtype == torch.float32 else
+                          f"fp32 weights, {str(args.dtype).replace('torch.', '')} autocast"),
+            "image_hw": list(args.image_hw), "nodes": int(os.environ.get("GROUP_WORLD_SIZE", "1"))}
+    if args.device.type == "cuda":
+        props = torch.cuda.get_device_properties(args.device)
+        meta.update(card=props.name, memory_bytes=props.total_memory, cuda=torch.version.cuda,
+                    nccl=".".join(map(str, torch.cuda.nccl.version())))
+    else:
+        meta["card"] = f"CPU ({platform.processor() or platform.machine()})"
+    return meta
+
+
+def parse_args(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--out", type=Path, required=True, help="JSON file (written by rank 0)")
+    parser.add_argument("--frames", nargs="+", type=int,
+                        help=f"frame counts (default {FRAMES_PER_GPU} per rank: 1000 on 2, 2000 on 4, 4000 on 8)")
+    parser.add_argument("--profile", default=".upstream/seed-profiles/vggt.json",
+                        help="the saf3r configuration's profile (file, built-in name, uniform:..., dense)")
+    parser.add_argument("--configs", nargs="+", default=["saf3r", "dense", "single-saf3r", "single-dense"],
+                        choices=["saf3r", "dense", "single-saf3r", "single-dense"])
+    parser.add_argument("--single-max-frames", type=int, default=1000, help="largest S of the 1-GPU runs")
+    parser.add_argument("--warmup-frames", type=int, help="S of the warm-up forwards (default: 4 per rank)")
+    parser.add_argument("--repeats", type=int, default=1, help="timed forwards per run (median reported)")
+    parser.add_argument("--backend", choices=["auto", "fast", "reference"], help="kernel backend (default fast on "
+                                                                                   "CUDA, reference on CPU)")
+    parser.add_argument("--device", default="cuda")
+    parser.add_argument("--dtype", choices=["bf16", "fp32"], help="autocast dtype (default bf16 on CUDA, fp32 on CPU)")
+    parser.add_argument("--lean-dtype", choices=["bf16", "fp32"], default="bf16",
+                        help="VGGT lean path: dtype of the kept layer outputs")
+    parser.add_argument("--tiny", action="store_true", help="the tiny random VGGT (CPU tests)")
+    parser.add_argument("--upstream-path", nargs="+", default=[], metavar="DIR",
+                        help="folders put first on sys.path (upstream sources that are not installed)")
+    args = parser.parse_args(argv)
+    args.device = torch.device(args.device)
+    if args.device.type == "cuda" and not torch.cuda.is_available():
+        parser.error("--device cuda: CUDA is not available here (use --device cpu --tiny)")
+    args.backend = args.backend or ("fast" if args.device.type == "cuda" else "reference")
+    args.dtype = {"bf16": torch.bfloat16, "fp32": torch.float32}[
+        args.dtype or ("bf16" if args.device.type == "cuda" else "fp32")]
+    args.lean_dtype = {"bf16": torch.bfloat16, "fp32": None}[args.lean_dtype]
+    if args.repeats < 1:
+        parser.error("--repeats must be >= 1")
+    return args
+
+
+def main(argv=None) -> int:
+    args = parse_args(argv)
+    sys.path[:0] = [str(Path(p).resolve()) for p in args.upstream_path]
+    from saf3r_adapters.inference import resolve_profile
+    from saf3r_adapters.loading import uniform_profile
+    from saf3r_adapters.parallel import HeadParallel
+    from saf3r_vggt.lean import lean
+
+    timeout = timedelta(minutes=60)  # rank 0's 1-GPU runs keep the other ranks waiting in a collective
+    if args.device.type == "cuda":
+        args.device = torch.device("cuda", int(os.environ.get("LOCAL_RANK", "0")))
+        torch.cuda.set_device(args.device)
+        dist.init_process_group("nccl", timeout=timeout, device_id=args.device)
+    else:
+        dist.init_process_group("gloo", timeout=timeout)
+    parallel = HeadParallel()
+    try:
+        world = parallel.world
+        frames = sorted(set(args.frames or [FRAMES_PER_GPU * world]))
+        if min(frames) < world:
+            raise SystemExit(f"--frames must be at least the number of ranks ({world})")
+        args.image_hw = TINY_IMAGE_HW if args.tiny else (392, 518)  # VGGT's preprocessing of 4:3 photos
+        started = time.perf_counter()
+        adapter, model = build(args, args.device, parallel)
+        profiles = {"saf3r": resolve_profile(args.profile, model, adapter),
+                    "dense": uniform_profile(model, "dense", adapter=adapter)}
+        results = {"meta": environment(args, parallel), "profile": args.profile, "frames": frames,
+                   "kernel_counts": dict(profiles["saf3r"].counts()), "warmup": [], "runs": []}
+        log(f"dist_bench: {results['meta']['card']} x {world}, {results['meta']['precision']}, frames {frames}")
+        warmup_frames = args.warmup_frames or 4 * world
+        with lean(model, dtype=args.lean_dtype):
+            for s, warmup in [(warmup_frames, True), *((s, False) for s in frames)]:
+                for label in args.configs:
+                    if label.startswith("single-") and s > args.single_max_frames:
+                        continue
+                    record = run_config(label, profiles[label.removeprefix("single-")], s, args, adapter, model,
+                                        parallel, warmup)
+                    if not warmup:
+                        record["sparsity"] = profiles[label.removeprefix("single-")].sparsity(
+                            _layout(model, adapter, args, s))
+                    (results["warmup"] if warmup else results["runs"]).append(record)
+                    add_efficiency(results["runs"])
+                    log(f"S={s} {label}{' (warm-up)' if warmup else ''}: {record['status']} "
+                        + (f"{record['latency_s']:.2f} s" if record["status"] == "ok" else ""))
+                    if parallel.rank == 0:
+                        args.out.parent.mkdir(parents=True, exist_ok=True)
+                        results["meta"]["total_s"] = time.perf_counter() - started
+                        args.out.write_text(json.dumps(results, indent=1))
+        log(f"dist_bench: done in {time.perf_counter() - started:.0f} s -> {args.out}")
+    finally:
+        dist.destroy_process_group()
+    return 0
+
+
+def _layout(model, adapter, args, frames: int):
+    """The token layout of ``frames`` images (VGGT: camera + 4 registers + the patch grid per frame)."""
+    from saf3r_adapters.vit import images_layout
+
+    agg = model.aggregator
+    images = torch.empty(1, frames, 3, *args.image_hw, device="meta")
+    return images_layout(images, agg.patch_size, special_before=agg.patch_start_idx, model="VGGT")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
