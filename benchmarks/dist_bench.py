@@ -3,11 +3,14 @@
 Launched by torchrun, one process per GPU (NCCL; ``NCCL_NVLS_ENABLE=0`` is set by saf3r before NCCL starts)::
 
     torchrun --standalone --nproc-per-node 2 benchmarks/dist_bench.py --out $OUT/dist_2.json \\
-        --profile .upstream/seed-profiles/vggt.json --upstream-path .upstream      # S = 1000
-    torchrun --standalone --nproc-per-node 4 benchmarks/dist_bench.py --out $OUT/dist_4.json ...  # S = 2000
-    torchrun --standalone --nproc-per-node 8 benchmarks/dist_bench.py --out $OUT/dist_8.json ...  # S = 4000
+        --frames 500 1000 --upstream-path .upstream
+    torchrun --standalone --nproc-per-node 4 benchmarks/dist_bench.py --out $OUT/dist_4.json \\
+        --frames 500 2000 --upstream-path .upstream
+    torchrun --standalone --nproc-per-node 8 benchmarks/dist_bench.py --out $OUT/dist_8.json \\
+        --frames 500 4000 --upstream-path .upstream
 
-Default frame count: 500 per GPU (1000 on 2, 2000 on 4, 4000 on 8); ``--frames`` takes others. At each S, after one
+Default frame count: 500 per GPU (1000 on 2, 2000 on 4, 4000 on 8); ``--frames`` takes others (S=500 is where one
+GPU fits, for the scaling efficiency). At each S, after one
 warm-up forward of every configuration at ``--warmup-frames``:
 
 - ``saf3r``: the profile (``--profile``, default the original SAF3R VGGT profile), head-parallel over all ranks;
@@ -15,7 +18,7 @@ warm-up forward of every configuration at ``--warmup-frames``:
   sequence, Ulysses-style), the dense baseline of the same run. torch's own context parallelism
   (``torch.distributed.tensor.experimental.context_parallel``, ring attention) is not wired into the models: it
   shards SDPA's sequence, which the frame-sharded global blocks would have to hand it as DTensors;
-- ``single-saf3r`` / ``single-dense`` (``--single-max-frames``, default 1000): the same profile on rank 0 alone,
+- ``single-saf3r`` / ``single-dense`` (``--single-max-frames``, default 500): the same profile on rank 0 alone,
   without parallelism, while the other ranks wait — the 1-GPU time at the same S for the scaling efficiency
   ``T_1 / (N · T_N)``; recorded as ``oom`` where one GPU does not fit.
 
@@ -208,7 +211,11 @@ def parse_args(argv=None):
                         help="the saf3r configuration's profile (file, built-in name, uniform:..., dense)")
     parser.add_argument("--configs", nargs="+", default=["saf3r", "dense", "single-saf3r", "single-dense"],
                         choices=["saf3r", "dense", "single-saf3r", "single-dense"])
-    parser.add_argument("--single-max-frames", type=int, default=1000, help="largest S of the 1-GPU runs")
+    parser.add_argument("--single-max-frames", type=int, default=500,
+                        help="largest S of the 1-GPU runs (VGGT-1B with the original profile ran out of 80 GB at "
+                             "S=1000 in BENCHMARKS.md's e2e run)")
+    parser.add_argument("--dense-max-frames", type=int, default=1000,
+                        help="largest S of the dense runs (dense global attention grows with S²)")
     parser.add_argument("--warmup-frames", type=int, help="S of the warm-up forwards (default: 4 per rank)")
     parser.add_argument("--repeats", type=int, default=1, help="timed forwards per run (median reported)")
     parser.add_argument("--backend", choices=["auto", "fast", "reference"], help="kernel backend (default fast on "
@@ -266,7 +273,8 @@ def main(argv=None) -> int:
         with lean(model, dtype=args.lean_dtype):
             for s, warmup in [(warmup_frames, True), *((s, False) for s in frames)]:
                 for label in args.configs:
-                    if label.startswith("single-") and s > args.single_max_frames:
+                    if (label.startswith("single-") and s > args.single_max_frames
+                            or label.endswith("dense") and s > args.dense_max_frames):
                         continue
                     record = run_config(label, profiles[label.removeprefix("single-")], s, args, adapter, model,
                                         parallel, warmup)

@@ -364,6 +364,7 @@ class ParallelPatchHandle(PatchHandle):
         self._local_layout: TokenLayout | None = None
         self._assignments: dict[TokenLayout, HeadAssignment] = {}
         self._qk_sources = qk_index_sources(profile)
+        self._extras: dict[tuple, list[tuple[int, ...]]] = {}
         super().__init__(model, adapter, profile, backend)
         try:
             # Prepended: the split must run before every other pre-hook on the model (π³'s layout hook is on it).
@@ -461,7 +462,10 @@ class ParallelPatchHandle(PatchHandle):
         per_frame = ctx.layout.tokens_per_frame
         tokens = [s * per_frame for s in shard.sizes]
         owned = assignment.heads[site.layer]
-        extra = self._extra_heads(site.layer, assignment)
+        key = (site.layer, assignment.layout)
+        if key not in self._extras:
+            self._extras[key] = self._extra_heads(site.layer, assignment)
+        extra = self._extras[key]
         sent = [extra[r] + owned[r] for r in range(world)]  # what rank r computes: extra heads first
         b, _, n_local, d = q.shape
         if n_local != tokens[rank]:
