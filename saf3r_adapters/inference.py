@@ -226,13 +226,14 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
     if warmup < 0:
         raise Saf3rError(f"warm-up runs must be >= 0, got {warmup}")
     device = next(model.parameters()).device
-    label = label or ("dense (unpatched)" if profile is None else f"profile {profile.model}")
-    args, kwargs = _to_device(inputs, device)
-    layout: list[TokenLayout] = []
     if parallel is not None and profile is None:
         from .loading import uniform_profile
 
         profile = uniform_profile(model, "dense", adapter=adapter)
+        label = label or "dense (all-dense profile, head-parallel)"
+    label = label or ("dense (unpatched)" if profile is None else f"profile {profile.model}")
+    args, kwargs = _to_device(inputs, device)
+    layout: list[TokenLayout] = []
     handle = (patch(model, profile, adapter=adapter, backend=backend, parallel=parallel)
               if profile is not None else None)
     layout_hook = None

@@ -93,14 +93,36 @@ def test_head_parallel_needs_a_process_group():
         saf3r.HeadParallel()
 
 
-def test_adapter_without_frame_plan_is_refused(toy_registry, toy_model):
+@pytest.fixture
+def one_rank():
+    """A one-process gloo group (what the refusals below need; no other process)."""
     dist.init_process_group("gloo", store=dist.HashStore(), rank=0, world_size=1)
-    try:
-        with pytest.raises(Saf3rError, match="does not support head parallelism"):
-            saf3r.patch(toy_model, saf3r.uniform_profile(toy_model, "dense"), parallel=saf3r.HeadParallel())
-        assert "forward" not in vars(toy_model.global_blocks[0].attn)
-    finally:
-        dist.destroy_process_group()
+    yield saf3r.HeadParallel()
+    dist.destroy_process_group()
+
+
+def test_adapter_without_frame_plan_is_refused(toy_registry, toy_model, one_rank):
+    with pytest.raises(Saf3rError, match="does not support head parallelism"):
+        saf3r.patch(toy_model, saf3r.uniform_profile(toy_model, "dense"), parallel=one_rank)
+    assert "forward" not in vars(toy_model.global_blocks[0].attn)
+    with pytest.raises(Saf3rError, match="'all' or 'shard'"):
+        saf3r.HeadParallel(outputs="gathered")
+
+
+def test_inputs_that_are_not_frame_local_are_refused(one_rank):
+    pytest.importorskip("vggt")
+    pytest.importorskip("depth_anything_3")
+    from saf3r_da3.adapter import DA3Adapter
+    from saf3r_vggt.adapter import VGGTAdapter
+
+    vggt = VGGTAdapter().tiny()
+    with saf3r.patch(vggt, "dense", parallel=one_rank), pytest.raises(Saf3rError, match="track head"):
+        vggt(torch.rand(1, 2, 3, 28, 28), query_points=torch.rand(1, 3, 2))
+    da3 = DA3Adapter().tiny()
+    with saf3r.patch(da3, "dense", parallel=one_rank), pytest.raises(Saf3rError, match="camera input"):
+        da3(torch.rand(1, 2, 3, 28, 28), extrinsics=torch.eye(4).expand(1, 2, 4, 4))
+    for model in (vggt, da3):  # the patch is gone and the model unchanged
+        assert not any("forward" in vars(m) for m in model.modules())
 
 
 # ---- exactness on 2 and 4 processes ------------------------------------------------------------------------------------

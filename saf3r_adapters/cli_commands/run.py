@@ -127,6 +127,7 @@ def run_on(args, images, device, parallel) -> int:
     from saf3r_adapters.report import write_report
 
     writer = parallel is None or parallel.rank == 0  # one process writes --out; the others only compute
+    args.quiet = args.quiet or not writer  # and only it reports progress
     dtype = I.resolve_dtype(args.dtype, device)
     warmup = I.default_warmup(device) if args.warmup is None else args.warmup
     names = [p.name for p in images]
