@@ -37,12 +37,17 @@ def mixed_profile(model, adapter) -> Profile:
 
 def run_case(adapter_name: str, profile_kind: str, num_frames: int, image_hw=(28, 42), batch: int = 1,
              shard_outputs: bool = False, group=None):
-    """Single-process vs head-parallel (over ``group``) outputs of the tiny ``adapter_name`` model; with
-    ``shard_outputs`` also ``HeadParallel(outputs="shard")``'s outputs against the expected ones of its frames.
-    Returns the parallel patch handle."""
-    adapter = registry.get_registry().adapter(adapter_name)
+    """Single-process vs head-parallel (over ``group``) outputs of the tiny ``adapter_name`` model (``"vggt-lean"``:
+    VGGT on its lean path, as the benchmark runs it); with ``shard_outputs`` also ``HeadParallel(outputs="shard")``'s
+    outputs against the expected ones of its frames. Returns the parallel patch handle."""
+    lean = adapter_name == "vggt-lean"
+    adapter = registry.get_registry().adapter("vggt" if lean else adapter_name)
     torch.manual_seed(0)
     model = adapter.tiny()
+    if lean:
+        from saf3r_vggt.lean import lean as lean_path
+
+        lean_path(model)  # kept layer outputs as produced: outputs bitwise the upstream ones
     args, kwargs = adapter.example_inputs(model, num_frames, image_hw, batch)
     prof = (saf3r.uniform_profile(model, "dense", adapter=adapter) if profile_kind == "dense"
             else mixed_profile(model, adapter))
