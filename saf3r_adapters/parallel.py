@@ -365,6 +365,7 @@ class ParallelPatchHandle(PatchHandle):
         self._assignments: dict[TokenLayout, HeadAssignment] = {}
         self._qk_sources = qk_index_sources(profile)
         self._extras: dict[tuple, list[tuple[int, ...]]] = {}
+        self._head_indices: dict[tuple, torch.Tensor] = {}
         super().__init__(model, adapter, profile, backend)
         try:
             # Prepended: the split must run before every other pre-hook on the model (π³'s layout hook is on it).
@@ -473,42 +474,62 @@ class ParallelPatchHandle(PatchHandle):
                              f"{tokens[rank]}")
         # One dtype for the exchange: run_layer casts q, k to v's dtype (autocast q/k norms return fp32) and an
         # all-dense plan's SDPA does the same under autocast.
-        qkv = torch.stack([q.to(v.dtype), k.to(v.dtype), v])  # [3, B, H, N_r, D]
+        q, k = q.to(v.dtype), k.to(v.dtype)
         timer = _Timer(self.parallel.time_collectives, q.device)
 
-        # frames → heads
-        send = torch.cat([qkv.index_select(2, torch.tensor(h, device=q.device, dtype=torch.long)).reshape(-1)
-                          for h in sent])
+        # frames → heads: one send buffer, rank r's part [3, B, |sent[r]|, N_r, D], filled by one gather per tensor
+        send_sizes = [3 * b * len(h) * n_local * d for h in sent]
+        send = v.new_empty(sum(send_sizes))
+        for part, heads in zip(send.split(send_sizes), sent):
+            if heads:
+                part = part.view(3, b, len(heads), n_local, d)
+                index = self._head_index(heads, q.device)
+                for i, x in enumerate((q, k, v)):
+                    torch.index_select(x, 1, index, out=part[i])
         mine = sent[rank]
-        recv = qkv.new_empty(3 * b * len(mine) * sum(tokens) * d)
+        recv_sizes = [3 * b * len(mine) * t * d for t in tokens]
+        recv = v.new_empty(sum(recv_sizes))
         with timer:
-            dist.all_to_all_single(recv, send, [3 * b * len(mine) * t * d for t in tokens],
-                                   [3 * b * len(h) * n_local * d for h in sent], group=group)
+            dist.all_to_all_single(recv, send, recv_sizes, send_sizes, group=group)
+        del send
         if mine:
-            parts = recv.split([3 * b * len(mine) * t * d for t in tokens])
-            full = torch.cat([p.view(3, b, len(mine), t, d) for p, t in zip(parts, tokens)], dim=3)
+            # sources hold consecutive frames: their token ranges, concatenated in rank order, are the sequence
+            full = torch.cat([p.view(3, b, len(mine), t, d) for p, t in zip(recv.split(recv_sizes), tokens)], dim=3)
+            del recv
             key = tuple(mine)
             if key not in local_plans:
                 local_plans[key] = LayerPlan([plan.specs[h] for h in mine])
             out = run_layer(local_plans[key], full[0], full[1], full[2], ctx, self.backend)  # [B, |mine|, N, D]
+            del full
             out = out[:, len(extra[rank]):]
         else:
             out = v.new_empty(b, 0, sum(tokens), d)
 
-        # heads → frames
+        # heads → frames: rank r's part is this rank's heads at r's tokens, [B, |owned|, N_r, D]
         kept = owned[rank]
-        send = torch.cat([x.reshape(-1) for x in out.split(tokens, dim=2)]) if kept else out.new_empty(0)
-        recv = v.new_empty(b * plan.num_heads * n_local * d)
+        send_sizes = [b * len(kept) * t * d for t in tokens]
+        send = v.new_empty(sum(send_sizes))
+        if kept:
+            bounds = [sum(tokens[:r]) for r in range(world + 1)]
+            for r, part in enumerate(send.split(send_sizes)):
+                part.view(b, len(kept), tokens[r], d).copy_(out[:, :, bounds[r]:bounds[r + 1]])
+        del out
+        recv_sizes = [b * len(owned[r]) * n_local * d for r in range(world)]
+        recv = v.new_empty(sum(recv_sizes))
         with timer:
-            dist.all_to_all_single(recv, send.contiguous(), [b * len(owned[r]) * n_local * d for r in range(world)],
-                                   [b * len(kept) * t * d for t in tokens], group=group)
+            dist.all_to_all_single(recv, send, recv_sizes, send_sizes, group=group)
         self.comm_seconds += timer.seconds
         result = torch.empty_like(v)
-        parts = recv.split([b * len(owned[r]) * n_local * d for r in range(world)])
-        for r, part in enumerate(parts):
+        for r, part in enumerate(recv.split(recv_sizes)):
             if owned[r]:
-                result[:, list(owned[r])] = part.view(b, len(owned[r]), n_local, d)
+                result.index_copy_(1, self._head_index(owned[r], q.device), part.view(b, len(owned[r]), n_local, d))
         return result
+
+    def _head_index(self, heads: tuple[int, ...], device) -> torch.Tensor:
+        key = (heads, str(device))
+        if key not in self._head_indices:
+            self._head_indices[key] = torch.tensor(heads, dtype=torch.long, device=device)
+        return self._head_indices[key]
 
     def __repr__(self):
         return super().__repr__()[:-1] + f", {self.parallel}>"
