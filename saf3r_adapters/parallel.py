@@ -536,8 +536,8 @@ class ParallelPatchHandle(PatchHandle):
 
 
 class _RunView:
-    """What a :class:`FramePlan`'s hooks see: the current :class:`ParallelRun` (``run``), the handle's context
-    and its anchor slot."""
+    """What a :class:`FramePlan`'s hooks see: the current input's :class:`ParallelRun` (``run``; an error outside
+    a forward of the patched model) and the :class:`HeadParallel`."""
 
     def __init__(self, handle: ParallelPatchHandle):
         self._handle = handle
