@@ -1,4 +1,5 @@
-"""Multi-GPU benchmark: random-init VGGT-1B, head-parallel global attention (saf3r_adapters.parallel) over N GPUs.
+"""Multi-GPU benchmark: random-init VGGT-1B (``--model``: others), head-parallel global attention
+(saf3r_adapters.parallel) over N GPUs.
 
 Launched by torchrun, one process per GPU (NCCL; ``NCCL_NVLS_ENABLE=0`` is set by saf3r before NCCL starts)::
 
@@ -25,7 +26,8 @@ warm-up forward of every configuration at ``--warmup-frames``:
 Each parallel run does ``--repeats`` timed forwards (median) and then one more with ``time_collectives`` (every
 attention all-to-all synchronized and timed), which gives the all-to-all share ``comm_s / latency_s`` of that
 forward. Per rank: latency, peak memory (``max_memory_allocated``), all-to-all seconds, its FLOP share of the
-head assignment (LPT by ``spec.flops``). VGGT runs on its lean path (bf16 kept layers) in every configuration.
+head assignment (LPT by ``spec.flops``), the FLOP sparsity of the profile on the whole sequence. VGGT runs on its
+lean path (bf16 kept layers) in every configuration.
 Outputs stay on their rank (``HeadParallel(outputs="shard")``): the gathered dense outputs of 4000 frames alone
 would take ~30 GB per GPU. Images are made on the host; each rank moves only its shard to its GPU.
 
@@ -71,13 +73,14 @@ def is_oom(exc: BaseException) -> bool:
 
 
 def build(args, device: torch.device, parallel):
-    """``(adapter, model)``: VGGT-1B (or the tiny VGGT), random init, rank 0's weights on every rank."""
+    """``(adapter, model)``: ``--model`` (or its adapter's tiny model), random init, rank 0's weights on every
+    rank."""
     import saf3r_adapters as saf3r
     from saf3r_adapters.parallel import broadcast_module
 
-    adapter = saf3r.get_registry().adapter_for_model_name("vggt")
+    adapter = saf3r.get_registry().adapter_for_model_name(args.model)
     torch.manual_seed(0)
-    model = (adapter.tiny().to(device) if args.tiny else adapter.build("vggt", "random", device=device)).eval()
+    model = (adapter.tiny().to(device) if args.tiny else adapter.build(args.model, "random", device=device)).eval()
     broadcast_module(model, parallel)
     return adapter, model
 
@@ -125,6 +128,7 @@ def measure(model, adapter, profile, frames: int, image_hw, args, parallel, repe
             if parallel is not None and not timed_comm:
                 record.update(shard=list(handle.last_shard.bounds), head_share=handle.assignment.share(),
                               head_imbalance=handle.assignment.imbalance())
+            record["sparsity"] = profile.sparsity(handle.last_layout)  # the whole sequence's layout
     if device.type == "cuda":
         record["peak_memory_bytes"] = torch.cuda.max_memory_allocated(device)
         record["peak_reserved_bytes"] = torch.cuda.max_memory_reserved(device)
@@ -154,7 +158,7 @@ def run_config(label: str, profile, frames: int, args, adapter, model, parallel,
     ranks = [r for r in ranks if r is not None]
     record["ranks"] = ranks
     if all(r["status"] == "ok" for r in ranks):
-        record.update(status="ok", latency_s=max(r["latency_s"] for r in ranks))
+        record.update(status="ok", latency_s=max(r["latency_s"] for r in ranks), sparsity=ranks[0]["sparsity"])
         if "peak_memory_bytes" in ranks[0]:
             record["peak_memory_bytes_max"] = max(r["peak_memory_bytes"] for r in ranks)
         if "comm_share" in ranks[0]:
@@ -207,8 +211,10 @@ def parse_args(argv=None):
     parser.add_argument("--out", type=Path, required=True, help="JSON file (written by rank 0)")
     parser.add_argument("--frames", nargs="+", type=int,
                         help=f"frame counts (default {FRAMES_PER_GPU} per rank: 1000 on 2, 2000 on 4, 4000 on 8)")
-    parser.add_argument("--profile", default=".upstream/seed-profiles/vggt.json",
-                        help="the saf3r configuration's profile (file, built-in name, uniform:..., dense)")
+    parser.add_argument("--model", default="vggt", help="model name (default vggt; e.g. pi3, da3-giant)")
+    parser.add_argument("--profile", default=".upstream/seed-profiles/{model}.json",
+                        help="the saf3r configuration's profile (file, built-in name, uniform:..., dense; "
+                             "{model} is replaced by the adapter name)")
     parser.add_argument("--configs", nargs="+", default=["saf3r", "dense", "single-saf3r", "single-dense"],
                         choices=["saf3r", "dense", "single-saf3r", "single-dense"])
     parser.add_argument("--single-max-frames", type=int, default=500,
@@ -224,7 +230,7 @@ def parse_args(argv=None):
     parser.add_argument("--dtype", choices=["bf16", "fp32"], help="autocast dtype (default bf16 on CUDA, fp32 on CPU)")
     parser.add_argument("--lean-dtype", choices=["bf16", "fp32"], default="bf16",
                         help="VGGT lean path: dtype of the kept layer outputs")
-    parser.add_argument("--tiny", action="store_true", help="the tiny random VGGT (CPU tests)")
+    parser.add_argument("--tiny", action="store_true", help="the adapter's tiny random model (CPU tests)")
     parser.add_argument("--upstream-path", nargs="+", default=[], metavar="DIR",
                         help="folders put first on sys.path (upstream sources that are not installed)")
     args = parser.parse_args(argv)
@@ -246,7 +252,7 @@ def main(argv=None) -> int:
     from saf3r_adapters.inference import resolve_profile
     from saf3r_adapters.loading import uniform_profile
     from saf3r_adapters.parallel import HeadParallel
-    from saf3r_vggt.lean import lean
+
 
     timeout = timedelta(minutes=60)  # rank 0's 1-GPU runs keep the other ranks waiting in a collective
     if args.device.type == "cuda":
@@ -261,16 +267,20 @@ def main(argv=None) -> int:
         frames = sorted(set(args.frames or [FRAMES_PER_GPU * world]))
         if min(frames) < world:
             raise SystemExit(f"--frames must be at least the number of ranks ({world})")
-        args.image_hw = TINY_IMAGE_HW if args.tiny else (392, 518)  # VGGT's preprocessing of 4:3 photos
         started = time.perf_counter()
         adapter, model = build(args, args.device, parallel)
+        # the model's own preprocessing of 4:3 photos (VGGT: 392×518)
+        args.image_hw = TINY_IMAGE_HW if args.tiny else adapter.reference_image_hw[args.model]
+        args.profile = args.profile.format(model=adapter.name)
         profiles = {"saf3r": resolve_profile(args.profile, model, adapter),
                     "dense": uniform_profile(model, "dense", adapter=adapter)}
-        results = {"meta": environment(args, parallel), "profile": args.profile, "frames": frames,
+        results = {"meta": environment(args, parallel), "model": args.model, "profile": args.profile, "frames": frames,
                    "kernel_counts": dict(profiles["saf3r"].counts()), "warmup": [], "runs": []}
         log(f"dist_bench: {results['meta']['card']} x {world}, {results['meta']['precision']}, frames {frames}")
         warmup_frames = args.warmup_frames or 4 * world
-        with lean(model, dtype=args.lean_dtype):
+        from saf3r_vggt.lean import lean
+
+        with lean(model, dtype=args.lean_dtype) if adapter.name == "vggt" else nullcontext():
             for s, warmup in [(warmup_frames, True), *((s, False) for s in frames)]:
                 for label in args.configs:
                     if (label.startswith("single-") and s > args.single_max_frames
@@ -278,9 +288,6 @@ def main(argv=None) -> int:
                         continue
                     record = run_config(label, profiles[label.removeprefix("single-")], s, args, adapter, model,
                                         parallel, warmup)
-                    if not warmup:
-                        record["sparsity"] = profiles[label.removeprefix("single-")].sparsity(
-                            _layout(model, adapter, args, s))
                     (results["warmup"] if warmup else results["runs"]).append(record)
                     add_efficiency(results["runs"])
                     log(f"S={s} {label}{' (warm-up)' if warmup else ''}: {record['status']} "
@@ -293,15 +300,6 @@ def main(argv=None) -> int:
     finally:
         dist.destroy_process_group()
     return 0
-
-
-def _layout(model, adapter, args, frames: int):
-    """The token layout of ``frames`` images (VGGT: camera + 4 registers + the patch grid per frame)."""
-    from saf3r_adapters.vit import images_layout
-
-    agg = model.aggregator
-    images = torch.empty(1, frames, 3, *args.image_hw, device="meta")
-    return images_layout(images, agg.patch_size, special_before=agg.patch_start_idx, model="VGGT")
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """Head-parallel global attention (saf3r_adapters.parallel): frame shards, the LPT head assignment, and outputs equal
 to the single-process run on 2 and 4 gloo processes (tiny VGGT, π³, DA3; dense and mixed profiles; odd frame counts,
 uneven shards, batch 2) and through `saf3r run` across two torchrun "nodes"."""
+import importlib.util
 import json
 import os
 import shutil
@@ -134,11 +135,19 @@ PAIR_CASES = [[("vggt", "dense", 3), ("pi3", "dense", 3), ("da3", "dense", 4), (
 """Over two 2-rank groups of the same 4 processes at once (odd frame counts: shards 2+1, 3+2)."""
 
 
+UPSTREAM = {"vggt": "vggt", "vggt-lean": "vggt", "pi3": "pi3", "da3": "depth_anything_3"}
+
+
+def installed(cases):
+    """The cases whose upstream package is installed (CI has DA3 from PyPI; VGGT and π³ are installed by hand)."""
+    return [case for case in cases if importlib.util.find_spec(UPSTREAM[case[0]]) is not None]
+
+
 def test_outputs_equal_the_single_process_run_on_4_and_2_ranks():
-    pytest.importorskip("vggt")
-    pytest.importorskip("pi3")
-    pytest.importorskip("depth_anything_3")
-    torch.multiprocessing.spawn(parallel_cases.worker, args=(4, free_port(), WORLD_CASES, PAIR_CASES), nprocs=4)
+    world_cases, pair_cases = installed(WORLD_CASES), [installed(cases) for cases in PAIR_CASES]
+    if not world_cases:
+        pytest.skip("none of VGGT, π³, DA3 is installed")
+    torch.multiprocessing.spawn(parallel_cases.worker, args=(4, free_port(), world_cases, pair_cases), nprocs=4)
 
 
 # ---- saf3r run under torchrun, two nodes ---------------------------------------------------------------------------------
@@ -188,11 +197,14 @@ def test_nproc_relaunches_under_torchrun_without_the_option():
 
 # ---- the GPU benchmark, in its CPU mode --------------------------------------------------------------------------------
 def test_dist_bench_runs_on_cpu_and_writes_every_measure(tmp_path):
-    pytest.importorskip("vggt")
+    model = next((m for m in ("vggt", "da3") if importlib.util.find_spec(UPSTREAM[m])), None)
+    if model is None:
+        pytest.skip("neither VGGT nor DA3 is installed")
     out = tmp_path / "dist.json"
     result = subprocess.run([sys.executable, "-m", "torch.distributed.run", "--standalone", "--nproc-per-node", "2",
                              str(REPO / "benchmarks" / "dist_bench.py"), "--tiny", "--device", "cpu", "--frames", "3",
-                             "--profile", "uniform:stride,stride=2", "--out", str(out)],
+                             "--model", "vggt" if model == "vggt" else "da3-small",
+                             "--profile", "uniform:own_frame", "--out", str(out)],
                             env={**os.environ, "OMP_NUM_THREADS": "1"}, capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr[-3000:]
     record = json.loads(out.read_text())
@@ -208,3 +220,5 @@ def test_dist_bench_runs_on_cpu_and_writes_every_measure(tmp_path):
         assert run["scaling_efficiency"] == pytest.approx(run["single_latency_s"] / (2 * run["latency_s"]))
     assert runs["single-saf3r"]["world"] == 1 and len(runs["single-saf3r"]["ranks"]) == 1
     assert "speedup_vs_dense" in runs["saf3r"]
+    assert runs["saf3r"]["sparsity"] == pytest.approx(2 / 3)  # own-frame attention over S=3 frames: 1 - 1/S
+    assert runs["dense"]["sparsity"] == 0
