@@ -239,12 +239,18 @@ class HeadParallel:
             frames they are.
         time_collectives: measure the wall time of the attention all-to-alls (``handle.comm_seconds``); on CUDA
             this synchronizes around each one, so use it to measure, not to run fast.
+        dense: how an all-dense layer runs: ``"heads"`` (the all-to-alls, like every other layer) or ``"ring"``
+            (torch's context-parallel ring attention on the frame shards, :func:`ring_attention`; needs equal
+            shards, i.e. S divisible by the ranks) — the baseline of torch's own context parallelism.
     """
 
-    def __init__(self, group: dist.ProcessGroup | None = None, outputs: str = "all", time_collectives: bool = False):
+    def __init__(self, group: dist.ProcessGroup | None = None, outputs: str = "all", time_collectives: bool = False,
+                 dense: str = "heads"):
         if outputs not in ("all", "shard"):
             raise Saf3rError(f"HeadParallel: outputs must be 'all' or 'shard', got {outputs!r}")
-        self.outputs = outputs
+        if dense not in ("heads", "ring"):
+            raise Saf3rError(f"HeadParallel: dense must be 'heads' or 'ring', got {dense!r}")
+        self.outputs, self.dense = outputs, dense
         if not dist.is_available() or not dist.is_initialized():
             raise Saf3rError("HeadParallel needs an initialized torch.distributed process group: call "
                              "torch.distributed.init_process_group() (e.g. under torchrun) first")
@@ -457,6 +463,11 @@ class ParallelPatchHandle(PatchHandle):
     def _attend(self, plan, site, local_plans, q, k, v):
         """``q, k, v [B, H, N_r, D]`` of this rank's tokens → attention output ``[B, H, N_r, D]``."""
         run = self._require_run()
+        if self.parallel.dense == "ring" and plan.is_dense:
+            if len(set(run.shard.sizes)) != 1:
+                raise Saf3rError(f"HeadParallel(dense='ring') needs equal frame shards; {run.shard.num_frames} "
+                                 f"frames do not divide over {run.shard.world} ranks")
+            return ring_attention(q, k, v, self.parallel.group)
         ctx = self._require_context()
         assignment = self.assignment
         shard, world, rank, group = run.shard, self.parallel.world, self.parallel.rank, self.parallel.group
@@ -566,6 +577,36 @@ class _Timer:
             if self.cuda:
                 torch.cuda.synchronize()
             self.seconds += time.perf_counter() - self._start
+
+
+# ---- torch's ring attention ------------------------------------------------------------------------------------------
+def ring_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, group: dist.ProcessGroup) -> torch.Tensor:
+    """Dense attention over the whole sequence from sequence shards: ``q, k, v [B, H, N_r, D]`` of consecutive
+    token ranges, equal ``N_r`` on every rank of ``group`` (rank order = sequence order) → ``[B, H, N_r, D]``.
+
+    It is torch's context-parallel ring attention (``torch.distributed.tensor.experimental``'s
+    ``_templated_ring_attention``, private: the public ``context_parallel`` context manager re-dispatches *every*
+    SDPA call inside it, the frame-local ones included), non-causal, without its causal load balancing, with the
+    SDPA kernel that returns the log-sum-exp it merges: flash for fp16/bf16 on CUDA, memory-efficient for fp32 on
+    CUDA, the CPU flash kernel on the CPU.
+    """
+    from torch.distributed.tensor.experimental._context_parallel import _attention as cp
+
+    aten = torch.ops.aten
+    q, k = q.to(v.dtype), k.to(v.dtype)
+    if not v.is_cuda:
+        op, kwargs = aten._scaled_dot_product_flash_attention_for_cpu, {}
+    elif v.dtype in (torch.float16, torch.bfloat16):
+        op, kwargs = aten._scaled_dot_product_flash_attention, {}
+    else:
+        op, kwargs = aten._scaled_dot_product_efficient_attention, {"attn_bias": None, "compute_log_sumexp": True}
+    balance = cp._cp_options.enable_load_balance
+    cp._cp_options.enable_load_balance = False  # load balancing is for causal masks only (and refuses others)
+    try:
+        out = cp._templated_ring_attention(group, 2, op, q, k, v, is_causal=False, **kwargs)[0]
+    finally:
+        cp._cp_options.enable_load_balance = balance
+    return out.to(v.dtype)
 
 
 # ---- launching ------------------------------------------------------------------------------------------------------

@@ -61,6 +61,11 @@ def run_case(adapter_name: str, profile_kind: str, num_frames: int, image_hw=(28
     compare(expected, got, where)
     if expected_anchor is not None:
         assert torch.equal(handle.last_anchor, expected_anchor), (handle.last_anchor, expected_anchor)
+    if profile_kind == "dense" and num_frames % dist.get_world_size(group) == 0:
+        # the same dense layers through torch's context-parallel ring attention instead of the all-to-alls
+        with torch.no_grad(), saf3r.patch(model, prof, adapter=adapter,
+                                          parallel=saf3r.HeadParallel(group, dense="ring")):
+            compare(expected, model(*args, **kwargs), where + " (ring)")
     if shard_outputs:
         with torch.no_grad(), saf3r.patch(model, prof, adapter=adapter,
                                           parallel=saf3r.HeadParallel(group, outputs="shard")) as shard_handle:

@@ -108,6 +108,8 @@ def test_adapter_without_frame_plan_is_refused(toy_registry, toy_model, one_rank
     assert "forward" not in vars(toy_model.global_blocks[0].attn)
     with pytest.raises(Saf3rError, match="'all' or 'shard'"):
         saf3r.HeadParallel(outputs="gathered")
+    with pytest.raises(Saf3rError, match="'heads' or 'ring'"):
+        saf3r.HeadParallel(dense="ulysses")
 
 
 def test_inputs_that_are_not_frame_local_are_refused(one_rank):
@@ -130,9 +132,10 @@ def test_inputs_that_are_not_frame_local_are_refused(one_rank):
 WORLD_CASES = [("vggt", "mixed", 5), ("pi3", "mixed", 6, (28, 42), 2), ("da3", "mixed", 7, (28, 42), 2, True)]
 """Over 4 ranks: shards 2+1+1+1, 2+2+1+1 (batch 2), 2+2+2+1 (batch 2, reference views reordered per batch element;
 also with per-rank outputs)."""
-PAIR_CASES = [[("vggt", "dense", 3), ("pi3", "dense", 3), ("da3", "dense", 4), ("vggt-lean", "mixed", 3)],
+PAIR_CASES = [[("vggt", "dense", 4), ("pi3", "dense", 3), ("da3", "dense", 4), ("vggt-lean", "mixed", 3)],
               [("vggt", "mixed", 3, (28, 42), 2, True), ("pi3", "mixed", 5, (42, 28)), ("da3", "mixed", 5, (28, 42), 2)]]
-"""Over two 2-rank groups of the same 4 processes at once (odd frame counts: shards 2+1, 3+2)."""
+"""Over two 2-rank groups of the same 4 processes at once (odd frame counts: shards 2+1, 3+2). Dense cases with
+even shards also run their layers through torch's ring attention (``HeadParallel(dense="ring")``)."""
 
 
 UPSTREAM = {"vggt": "vggt", "vggt-lean": "vggt", "pi3": "pi3", "da3": "depth_anything_3"}
