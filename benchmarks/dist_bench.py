@@ -16,9 +16,10 @@ warm-up forward of every configuration at ``--warmup-frames``:
 
 - ``saf3r``: the profile (``--profile``, default the original SAF3R VGGT profile), head-parallel over all ranks;
 - ``dense``: the all-dense profile through the same head-parallel path (each head's full SDPA on the full
-  sequence, Ulysses-style), the dense baseline of the same run. torch's own context parallelism
-  (``torch.distributed.tensor.experimental.context_parallel``, ring attention) is not wired into the models: it
-  shards SDPA's sequence, which the frame-sharded global blocks would have to hand it as DTensors;
+  sequence, Ulysses-style), the dense baseline of the same run;
+- ``dense-ring``: the all-dense profile with every global layer through torch's own context parallelism (its
+  ring attention on the frame shards, ``HeadParallel(dense="ring")``; S must divide over the ranks). Its
+  communication is inside torch's ring and not timed separately;
 - ``single-saf3r`` / ``single-dense`` (``--single-max-frames``, default 500): the same profile on rank 0 alone,
   without parallelism, while the other ranks wait — the 1-GPU time at the same S for the scaling efficiency
   ``T_1 / (N · T_N)``; recorded as ``oom`` where one GPU does not fit.
@@ -55,6 +56,9 @@ import torch
 import torch.distributed as dist
 
 FRAMES_PER_GPU = 500
+CONFIGS = ("saf3r", "dense", "dense-ring", "single-saf3r", "single-dense")
+PROFILE_OF = {"saf3r": "saf3r", "dense": "dense", "dense-ring": "dense", "single-saf3r": "saf3r",
+              "single-dense": "dense"}
 TINY_IMAGE_HW = (28, 42)
 
 
@@ -85,9 +89,11 @@ def build(args, device: torch.device, parallel):
     return adapter, model
 
 
-def measure(model, adapter, profile, frames: int, image_hw, args, parallel, repeats: int) -> dict:
+def measure(model, adapter, profile, frames: int, image_hw, args, parallel, repeats: int,
+            dense: str = "heads") -> dict:
     """Timed forwards of ``model`` patched with ``profile`` on ``frames`` random host images; head-parallel over
-    ``parallel``'s group, or (``parallel`` None) on this rank alone. This rank's record."""
+    ``parallel``'s group (all-dense layers as ``dense`` says), or (``parallel`` None) on this rank alone. This
+    rank's record."""
     import saf3r_adapters as saf3r
 
     device = args.device
@@ -103,10 +109,10 @@ def measure(model, adapter, profile, frames: int, image_hw, args, parallel, repe
         torch.cuda.empty_cache()
         torch.cuda.reset_peak_memory_stats(device)
         record["memory_before_bytes"] = torch.cuda.memory_allocated(device)
-    runs = [(False, repeats)] + ([(True, 1)] if parallel is not None else [])
+    runs = [(False, repeats)] + ([(True, 1)] if parallel is not None and dense != "ring" else [])
     for timed_comm, count in runs:
         head_parallel = (None if parallel is None else
-                         saf3r.HeadParallel(parallel.group, outputs="shard", time_collectives=timed_comm))
+                         saf3r.HeadParallel(parallel.group, outputs="shard", time_collectives=timed_comm, dense=dense))
         with ExitStack() as stack:
             handle = stack.enter_context(saf3r.patch(model, profile, adapter=adapter, backend=args.backend,
                                                      parallel=head_parallel))
@@ -145,7 +151,7 @@ def run_config(label: str, profile, frames: int, args, adapter, model, parallel,
     if not single or parallel.rank == 0:
         try:
             mine = measure(model, adapter, profile, frames, args.image_hw, args, None if single else parallel,
-                           1 if warmup else args.repeats)
+                           1 if warmup else args.repeats, dense="ring" if label == "dense-ring" else "heads")
         except Exception as exc:  # noqa: BLE001  (out of memory is a result; anything else raises)
             if not is_oom(exc):
                 raise
@@ -175,18 +181,19 @@ def add_efficiency(runs: list[dict]) -> None:
     for run in runs:
         if run["config"].startswith("single-") or run.get("status") != "ok":
             continue
-        single = next((r for r in runs if r["config"] == f"single-{run['config']}" and r["frames"] == run["frames"]
-                       and r.get("status") == "ok"), None)
+        single = next((r for r in runs if r["config"] == f"single-{PROFILE_OF[run['config']]}"
+                       and r["frames"] == run["frames"] and r.get("status") == "ok"), None)
         if single is not None:
             run["single_latency_s"] = single["latency_s"]
             run["speedup_vs_single"] = single["latency_s"] / run["latency_s"]
             run["scaling_efficiency"] = run["speedup_vs_single"] / run["world"]
     for run in runs:
         if run["config"] == "saf3r" and run.get("status") == "ok":
-            dense = next((r for r in runs if r["config"] == "dense" and r["frames"] == run["frames"]
-                          and r.get("status") == "ok"), None)
-            if dense is not None:
-                run["speedup_vs_dense"] = dense["latency_s"] / run["latency_s"]
+            for baseline in ("dense", "dense-ring"):
+                dense = next((r for r in runs if r["config"] == baseline and r["frames"] == run["frames"]
+                              and r.get("status") == "ok"), None)
+                if dense is not None:
+                    run[f"speedup_vs_{baseline.replace('-', '_')}"] = dense["latency_s"] / run["latency_s"]
 
 
 def environment(args, parallel) -> dict:
@@ -215,8 +222,7 @@ def parse_args(argv=None):
     parser.add_argument("--profile", default=".upstream/seed-profiles/{model}.json",
                         help="the saf3r configuration's profile (file, built-in name, uniform:..., dense; "
                              "{model} is replaced by the adapter name)")
-    parser.add_argument("--configs", nargs="+", default=["saf3r", "dense", "single-saf3r", "single-dense"],
-                        choices=["saf3r", "dense", "single-saf3r", "single-dense"])
+    parser.add_argument("--configs", nargs="+", default=list(CONFIGS), choices=CONFIGS)
     parser.add_argument("--single-max-frames", type=int, default=500,
                         help="largest S of the 1-GPU runs (VGGT-1B with the original profile ran out of 80 GB at "
                              "S=1000 in BENCHMARKS.md's e2e run)")
@@ -284,10 +290,11 @@ def main(argv=None) -> int:
             for s, warmup in [(warmup_frames, True), *((s, False) for s in frames)]:
                 for label in args.configs:
                     if (label.startswith("single-") and s > args.single_max_frames
-                            or label.endswith("dense") and s > args.dense_max_frames):
+                            or PROFILE_OF[label] == "dense" and s > args.dense_max_frames
+                            or label == "dense-ring" and s % parallel.world):
                         continue
-                    record = run_config(label, profiles[label.removeprefix("single-")], s, args, adapter, model,
-                                        parallel, warmup)
+                    record = run_config(label, profiles[PROFILE_OF[label]], s, args, adapter, model, parallel,
+                                        warmup)
                     (results["warmup"] if warmup else results["runs"]).append(record)
                     add_efficiency(results["runs"])
                     log(f"S={s} {label}{' (warm-up)' if warmup else ''}: {record['status']} "

@@ -205,16 +205,20 @@ def test_dist_bench_runs_on_cpu_and_writes_every_measure(tmp_path):
         pytest.skip("neither VGGT nor DA3 is installed")
     out = tmp_path / "dist.json"
     result = subprocess.run([sys.executable, "-m", "torch.distributed.run", "--standalone", "--nproc-per-node", "2",
-                             str(REPO / "benchmarks" / "dist_bench.py"), "--tiny", "--device", "cpu", "--frames", "3",
+                             str(REPO / "benchmarks" / "dist_bench.py"), "--tiny", "--device", "cpu", "--frames", "3", "4",
                              "--model", "vggt" if model == "vggt" else "da3-small",
                              "--profile", "uniform:own_frame", "--out", str(out)],
                             env={**os.environ, "OMP_NUM_THREADS": "1"}, capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr[-3000:]
     record = json.loads(out.read_text())
     assert record["meta"]["world"] == 2 and record["meta"]["nccl_nvls_enable"] == "0"
-    runs = {run["config"]: run for run in record["runs"]}
-    assert set(runs) == {"saf3r", "dense", "single-saf3r", "single-dense"}
-    assert all(run["status"] == "ok" and run["frames"] == 3 for run in runs.values())
+    assert {(run["config"], run["frames"]) for run in record["runs"]} == {
+        (config, s) for config in ("saf3r", "dense", "single-saf3r", "single-dense") for s in (3, 4)} | {
+        ("dense-ring", 4)}  # ring attention needs S divisible by the ranks
+    assert all(run["status"] == "ok" for run in record["runs"])
+    runs = {run["config"]: run for run in record["runs"] if run["frames"] == 3}
+    ring = next(run for run in record["runs"] if run["config"] == "dense-ring")
+    assert ring["scaling_efficiency"] > 0 and "comm_share_max" not in ring
     for label in ("saf3r", "dense"):
         run = runs[label]
         assert len(run["ranks"]) == 2 and [r["shard"] for r in run["ranks"]] == [[0, 2, 3]] * 2
@@ -223,5 +227,6 @@ def test_dist_bench_runs_on_cpu_and_writes_every_measure(tmp_path):
         assert run["scaling_efficiency"] == pytest.approx(run["single_latency_s"] / (2 * run["latency_s"]))
     assert runs["single-saf3r"]["world"] == 1 and len(runs["single-saf3r"]["ranks"]) == 1
     assert "speedup_vs_dense" in runs["saf3r"]
+    assert "speedup_vs_dense_ring" in next(r for r in record["runs"] if r["config"] == "saf3r" and r["frames"] == 4)
     assert runs["saf3r"]["sparsity"] == pytest.approx(2 / 3)  # own-frame attention over S=3 frames: 1 - 1/S
     assert runs["dense"]["sparsity"] == 0
