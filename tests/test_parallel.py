@@ -174,9 +174,10 @@ def test_run_cli_across_two_torchrun_nodes_matches_one_process(tmp_path):
 
     port = free_port()
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    # torchrun's default (static) rendezvous: node 0 hosts it at the endpoint, --node-rank orders the nodes
     nodes = [subprocess.Popen([sys.executable, "-m", "torch.distributed.run", "--nnodes", "2", "--node-rank", str(i),
-                               "--nproc-per-node", "1", "--rdzv-backend", "c10d",
-                               "--rdzv-endpoint", f"127.0.0.1:{port}", "-m", "saf3r_adapters.cli", *common,
+                               "--nproc-per-node", "1", "--rdzv-endpoint", f"127.0.0.1:{port}",
+                               "-m", "saf3r_adapters.cli", *common,
                                "--out", str(tmp_path / "two_nodes")],
                               env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
              for i in range(2)]
