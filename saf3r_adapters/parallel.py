@@ -23,6 +23,10 @@ to them as an extra head at that layer), and the anchor frame is the model's (se
 first-frame camera tokens, VGGT's cross-frame camera head, DA3's reference-view reordering — is in the adapter's
 :class:`FramePlan` (``Adapter.frame_parallel``).
 
+Options (:class:`HeadParallel`): ``outputs="shard"`` keeps each rank's outputs local instead of all-gathering
+them; ``dense="ring"`` runs all-dense layers through torch's context-parallel ring attention
+(:func:`ring_attention`) instead of the all-to-alls; ``time_collectives`` times the all-to-alls.
+
 Use::
 
     torch.distributed.init_process_group()          # torchrun sets the rendezvous; nccl on GPUs, gloo on CPU
