@@ -41,6 +41,7 @@ def main(argv: list[str] | None = None) -> int:
     it with its traceback). Writing commands leave their target as it was in each case (:mod:`.outputs`)."""
     args = build_parser().parse_args(argv)
     prefix = f"saf3r {args.command}"
+    args._argv = list(sys.argv[1:] if argv is None else argv)  # for commands that re-launch themselves (run --nproc)
     try:
         return args._run(args)
     except Saf3rError as exc:

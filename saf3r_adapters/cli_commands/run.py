@@ -56,6 +56,10 @@ def add_arguments(parser) -> None:
                              f"many pixels of it, both ways (default: {DEFAULT_MAX_REPROJ_PX})")
     parser.add_argument("--ba", action="store_true",
                         help="--export colmap: bundle-adjust poses and points (pycolmap; intrinsics fixed)")
+    parser.add_argument("--nproc", type=int, default=None, metavar="N",
+                        help="run head-parallel over N local processes (one GPU each on CUDA): re-launches itself "
+                             "under torchrun --standalone. Under torchrun (multi-node: --nnodes, --rdzv-endpoint) "
+                             "the processes come from the launcher and --nproc is not needed")
     add_model_arguments(parser)
 
 
@@ -92,17 +96,26 @@ def deviation_parts(deviation: dict[str, float]) -> list[str]:
     return parts
 
 
+def without_option(argv: list[str], name: str) -> list[str]:
+    """``argv`` without ``name VALUE`` / ``name=VALUE``."""
+    out, skip = [], False
+    for i, arg in enumerate(argv):
+        if skip:
+            skip = False
+        elif arg == name:
+            skip = True
+        elif not arg.startswith(name + "="):
+            out.append(arg)
+    return out
+
+
 def run(args) -> int:
-    import json
-    from pathlib import Path
+    import os
+    import subprocess
 
     from saf3r_adapters import inference as I
     from saf3r_adapters.errors import Saf3rError
-    from saf3r_adapters.exports import export_prediction
-    from saf3r_adapters.metrics import prediction_deviation
-    from saf3r_adapters.outputs import output_folder
     from saf3r_adapters.registry import get_registry
-    from saf3r_adapters.report import write_report
 
     if not 0 <= args.conf_percentile <= 100:
         raise Saf3rError(f"--conf-percentile must be in [0, 100], got {args.conf_percentile}")
@@ -114,17 +127,58 @@ def run(args) -> int:
         from saf3r_adapters.colmap_export import require_pycolmap
 
         require_pycolmap()
+    if args.nproc is not None and args.nproc < 1:
+        raise Saf3rError(f"--nproc must be >= 1, got {args.nproc}")
     get_registry().adapter_for_model_name(args.model)  # an unknown model fails before anything is announced
+    if args.nproc is not None and args.nproc > 1 and "WORLD_SIZE" not in os.environ:
+        from saf3r_adapters.parallel import torchrun_command
+
+        return subprocess.call(torchrun_command(args.nproc, without_option(args._argv, "--nproc")))
     images = I.list_images(args.images)
     device = I.resolve_device(args.device)
+    if int(os.environ.get("WORLD_SIZE", "1")) == 1:
+        return run_on(args, images, device, None)
+    # under torchrun: head-parallel over all its processes
+    import torch.distributed as dist
+
+    from saf3r_adapters.parallel import init_from_env
+
+    parallel, device = init_from_env(device)
+    try:
+        return run_on(args, images, device, parallel)
+    finally:
+        dist.destroy_process_group()
+
+
+def run_on(args, images, device, parallel) -> int:
+    """``saf3r run`` on ``device``; with ``parallel`` (a HeadParallel), rank 0 writes and the others compute."""
+    import contextlib
+    import json
+    from pathlib import Path
+
+    from saf3r_adapters import inference as I
+    from saf3r_adapters.exports import export_prediction
+    from saf3r_adapters.metrics import prediction_deviation
+    from saf3r_adapters.outputs import output_folder
+    from saf3r_adapters.registry import get_registry
+    from saf3r_adapters.report import write_report
+
+    writer = parallel is None or parallel.rank == 0  # one process writes --out; the others only compute
+    args.quiet = args.quiet or not writer  # and only it reports progress
     dtype = I.resolve_dtype(args.dtype, device)
     warmup = I.default_warmup(device) if args.warmup is None else args.warmup
     seed = seed_of(args)
     names = [p.name for p in images]
-    with output_folder(args.out, args.overwrite, inputs=images) as stage:
-        log(args, f"building {args.model} on {device}")
+    folder = output_folder(args.out, args.overwrite, inputs=images) if writer else contextlib.nullcontext()
+    with folder as stage:
+        log(args, f"building {args.model} on {device}" + (f" ({parallel})" if parallel else ""))
         adapter, model, weights = I.load_model(args.model, args.weights, device, seed)
-        announce_weights(args, weights, seed)
+        if writer:
+            announce_weights(args, weights, seed)
+        if parallel is not None and weights == "random":  # same seed everywhere, but make sure: rank 0's weights
+            from saf3r_adapters.parallel import broadcast_module
+
+            broadcast_module(model, parallel)
         profile = I.resolve_profile(args.profile, model, adapter)
         if args.compare_dense and I.is_dense(profile):
             log(args, f"note: profile {args.profile!r} is all dense, so --compare-dense compares the model with itself")
@@ -133,9 +187,16 @@ def run(args) -> int:
         progress = not args.quiet and sys.stderr.isatty()
         log(args, f"running with profile {args.profile}")
         main = I.run_model(adapter, model, inputs, profile, dtype, label=f"profile {args.profile}",
-                           progress=progress, backend=args.backend, warmup=warmup)
+                           progress=progress, backend=args.backend, warmup=warmup, parallel=parallel)
+        if not writer:
+            if args.compare_dense:
+                I.run_model(adapter, model, inputs, None, dtype, warmup=warmup, parallel=parallel)
+            return 0
         summary = {"model": args.model, "weights": weights, "pretrained": weights != "random", "seed": seed,
                    "profile": args.profile, "images": names, "run": main.stats.to_dict()}
+        if parallel is not None:
+            summary["parallel"] = {"world": parallel.world, "backend": parallel.backend,
+                                   "head_share": main.stats.head_share}
         summary["exports"] = export_prediction(stage, main.prediction, names, args.conf_percentile, seed=seed)
         if "colmap" in args.export:
             from saf3r_adapters.colmap_export import export_colmap
@@ -153,7 +214,8 @@ def run(args) -> int:
                          + (f", {colmap['mean_reproj_px_after_ba']:.3f} px after BA" if args.ba else ""))
         if args.compare_dense:
             log(args, "running the unpatched model (--compare-dense)")
-            dense = I.run_model(adapter, model, inputs, None, dtype, progress=progress, warmup=warmup)
+            dense = I.run_model(adapter, model, inputs, None, dtype, progress=progress, warmup=warmup,
+                                parallel=parallel)
             (stage / "dense").mkdir()
             export_prediction(stage / "dense", dense.prediction, names, args.conf_percentile, seed=seed)
             deviation = prediction_deviation(main.prediction, dense.prediction)
