@@ -32,8 +32,9 @@ class PatchHandle:
     """
 
     def __init__(self, model: nn.Module, adapter: Adapter, profile: Profile, backend: str,
-                 attend_factory: AttendFactory | None = None):
+                 attend_factory: AttendFactory | None = None, lean_attention: bool = False):
         self.model, self.adapter, self.profile, self.backend = model, adapter, profile, backend
+        self.lean_attention = lean_attention
         self.sites = adapter.global_sites(model)
         profile.check_model(adapter, self.sites, adapter.model_identity(model))
         self.last_layout: TokenLayout | None = None
@@ -120,9 +121,9 @@ class PatchHandle:
                 context.release() if last_index_layer else context.park()
             return out
 
-        # Only the layers that read the per-input index hold more than the dense layer would; they prepare and
-        # attend their heads in chunks to make room for it (saf3r_adapters.attention). Other layers stay whole.
-        attend.takes_head_chunks = reads_index
+        # The layers that read the per-input index hold more than the dense layer would: they prepare and attend
+        # their heads in chunks to make room for it (saf3r_adapters.attention); with lean_attention every layer does.
+        attend.takes_head_chunks = reads_index or self.lean_attention
         return attend
 
     # ---- removal ----------------------------------------------------------------------------------------------
@@ -157,7 +158,8 @@ class PatchHandle:
 
 
 def patch(model: nn.Module, profile: Any, *, adapter: Adapter | str | None = None,
-          backend: str = "auto", parallel: "HeadParallel | None" = None) -> PatchHandle:
+          backend: str = "auto", parallel: "HeadParallel | None" = None,
+          lean_attention: bool = False) -> PatchHandle:
     """Patch the global attention of ``model`` (this instance only) with ``profile``.
 
     Args:
@@ -168,6 +170,10 @@ def patch(model: nn.Module, profile: Any, *, adapter: Adapter | str | None = Non
             or ``"fast"`` (CUDA only; error where a kind has no fast kernel).
         parallel: a :class:`~saf3r_adapters.parallel.HeadParallel` to run the global attention head-parallel over
             its process group (every rank calls the model with the same full input; see :mod:`.parallel`).
+        lean_attention: prepare q/k and attend a chunk of heads at a time in every global layer, not only in those
+            that hold the per-input DINO index: the lowest peak memory (at or below the unpatched model's in every
+            measured case, BENCHMARKS.md), for some speed (VGGT at 500 frames on an H200: 21.0 s against 18.2 s,
+            measured with an earlier build whose index kernel was 1.4 s slower).
     Returns:
         A :class:`PatchHandle`; ``handle.remove()`` or ``with patch(...):`` restores the model.
     """
@@ -181,4 +187,4 @@ def patch(model: nn.Module, profile: Any, *, adapter: Adapter | str | None = Non
         from .parallel import ParallelPatchHandle
 
         return ParallelPatchHandle(model, adapter, load_profile(profile, model), backend, parallel)
-    return PatchHandle(model, adapter, load_profile(profile, model), backend)
+    return PatchHandle(model, adapter, load_profile(profile, model), backend, lean_attention=lean_attention)

@@ -138,8 +138,8 @@ def test_cli_profile_budget_time_measures_on_the_cpu_and_inspect_shows_both_cost
     monkeypatch.setattr(latency_module, "table_specs", lambda: EVERY_VARIANT)
     write_images(tmp_path / "a", 16, size=(64, 64))
     out = tmp_path / "toy.yaml"
-    args = ["profile", "--model", "toy-tiny", "--calib", str(tmp_path / "a"), "--frames", "16", "--resolution",
-            "28", "--sparsity", "0.8", "--no-progress", "--budget", "time", "--out", str(out)]
+    args = ["profile", "--model", "toy-tiny", "--weights", "random", "--calib", str(tmp_path / "a"), "--frames", "16",
+            "--resolution", "28", "--sparsity", "0.8", "--no-progress", "--budget", "time", "--out", str(out)]
     assert cli_main(args) == 0
     captured = capsys.readouterr()
     assert "measuring one now" in captured.err and "time budget" in captured.out and "estimated time" in captured.out

@@ -64,3 +64,22 @@ def test_head_groups_run_on_views_of_consecutive_heads():
     group = HeadGroup(Stride(stride=2), (0, 1, 2, 5, 7, 8))
     assert group.runs == (slice(0, 3), slice(5, 6), slice(7, 9))
     assert HeadGroup(Stride(stride=2), (4,)).runs == (slice(4, 5),)
+
+
+def test_lean_attention_chunks_every_layer_and_changes_no_output(toy_registry, toy_model, monkeypatch):
+    import torch
+
+    from saf3r_adapters import attention
+
+    images = torch.randn(1, 3, 3, 8, 12)
+    profile = saf3r.uniform_profile(toy_model, "stride", stride=2)
+    with saf3r.patch(toy_model, profile):
+        whole = toy_model(images)
+    monkeypatch.setattr(attention, "HEAD_CHUNK_BYTES", 1)  # one head per chunk
+    calls = []
+    real = saf3r.patching.run_layer
+    monkeypatch.setattr(saf3r.patching, "run_layer", lambda *a, **kw: calls.append(kw["heads"]) or real(*a, **kw))
+    with saf3r.patch(toy_model, profile, lean_attention=True):
+        lean = toy_model(images)
+    assert calls == [slice(0, 1), slice(1, 2)] * 2  # every layer, a head at a time
+    assert torch.allclose(lean, whole, rtol=1e-6, atol=1e-6)
