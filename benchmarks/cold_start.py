@@ -33,7 +33,7 @@ def child(args) -> dict:
     import torch
 
     import saf3r_adapters as saf3r
-    from saf3r_adapters.inference import resolve_profile
+    from saf3r_adapters.running.inference import resolve_profile
 
     device = torch.device("cuda")
     adapter = saf3r.get_registry().adapter_for_model_name(args.model)

@@ -1,5 +1,5 @@
 """Multi-GPU benchmark: random-init VGGT-1B (``--model``: others), head-parallel global attention
-(saf3r_adapters.parallel) over N GPUs.
+(saf3r_adapters.running.parallel) over N GPUs.
 
 Launched by torchrun, one process per GPU (NCCL; ``NCCL_NVLS_ENABLE=0`` is set by saf3r before NCCL starts)::
 
@@ -80,7 +80,7 @@ def build(args, device: torch.device, parallel):
     """``(adapter, model)``: ``--model`` (or its adapter's tiny model), random init, rank 0's weights on every
     rank."""
     import saf3r_adapters as saf3r
-    from saf3r_adapters.parallel import broadcast_module
+    from saf3r_adapters.running.parallel import broadcast_module
 
     adapter = saf3r.get_registry().adapter_for_model_name(args.model)
     torch.manual_seed(0)
@@ -255,9 +255,9 @@ def parse_args(argv=None):
 def main(argv=None) -> int:
     args = parse_args(argv)
     sys.path[:0] = [str(Path(p).resolve()) for p in args.upstream_path]
-    from saf3r_adapters.inference import resolve_profile
-    from saf3r_adapters.loading import uniform_profile
-    from saf3r_adapters.parallel import HeadParallel
+    from saf3r_adapters.running.inference import resolve_profile
+    from saf3r_adapters.core.loading import uniform_profile
+    from saf3r_adapters.running.parallel import HeadParallel
 
 
     timeout = timedelta(minutes=60)  # rank 0's 1-GPU runs keep the other ranks waiting in a collective

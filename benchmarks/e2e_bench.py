@@ -217,10 +217,10 @@ def region_modules(adapter, model: nn.Module) -> dict[str, list[nn.Module]]:
 
 def stride_for(model, adapter, layout, target: float):
     """``(stride, profile)``: the uniform ``stride`` profile of the profiler's baseline for ``target`` on ``layout``
-    (:func:`saf3r_adapters.profiler.baseline_stride`: the smallest stride whose FLOP-model sparsity reaches it);
+    (:func:`saf3r_adapters.profiling.profiler.baseline_stride`: the smallest stride whose FLOP-model sparsity reaches it);
     None when no stride reaches it."""
     import saf3r_adapters as saf3r
-    from saf3r_adapters.profiler import baseline_stride
+    from saf3r_adapters.profiling.profiler import baseline_stride
 
     try:
         spec = baseline_stride(layout, adapter.global_sites(model)[0].head_dim, target)
@@ -325,7 +325,7 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
     """Every configuration of ``name`` at every S into ``results["models"][name]``, written after each run."""
     import saf3r_adapters as saf3r
     from saf3r_adapters import Saf3rError
-    from saf3r_adapters.inference import resolve_profile
+    from saf3r_adapters.running.inference import resolve_profile
 
     device = args.device
     adapter = saf3r.get_registry().adapter_for_model_name(name)

@@ -1,6 +1,6 @@
-"""Measure the latency table of this GPU for ``saf3r profile --budget time`` (:mod:`saf3r_adapters.latency`).
+"""Measure the latency table of this GPU for ``saf3r profile --budget time`` (:mod:`saf3r_adapters.profiling.latency`).
 
-Every spec of :func:`saf3r_adapters.latency.table_specs` runs on one global layer of VGGT size (16 heads of dim
+Every spec of :func:`saf3r_adapters.profiling.latency.table_specs` runs on one global layer of VGGT size (16 heads of dim
 64, bf16, 64 frames of a 28×37 patch grid + 5 special tokens: N = 66,624) with the fast kernels, timed with CUDA
 events after a first call (Triton compile and autotune, recorded apart as ``first_call_s``): the median of
 ``--repeats`` calls, as a multiple of dense SDPA's time on the same q/k/v, and for ``dino_topk`` the per-input
@@ -8,7 +8,7 @@ index and key-list build. Progress goes to stderr, one line per spec. Usage, fro
 
     PYTHONPATH=. python benchmarks/latency_table.py --out latency.json
 
-The table for a card saf3r ships goes to ``saf3r_adapters/latency_tables/latency-<device>.json`` (the name this
+The table for a card saf3r ships goes to ``saf3r_adapters/profiling/latency_tables/latency-<device>.json`` (the name this
 script prints); elsewhere, ``saf3r profile --budget time`` measures and caches one on first use.
 """
 from __future__ import annotations
@@ -20,8 +20,8 @@ from pathlib import Path
 
 import torch
 
-from saf3r_adapters import latency
-from saf3r_adapters.latency import SHIPPED_DIR, device_name, measure_latency_table, table_file
+from saf3r_adapters.profiling import latency
+from saf3r_adapters.profiling.latency import SHIPPED_DIR, device_name, measure_latency_table, table_file
 
 
 def main(argv=None) -> int:

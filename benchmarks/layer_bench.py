@@ -556,7 +556,7 @@ def main(argv=None) -> int:
         if 500 in sizes:
             index_rows(bench, 500, args.original, gen)
         if args.profile:
-            from saf3r_adapters.seed_import import import_original
+            from saf3r_adapters.core.seed_import import import_original
 
             raw = json.loads(args.profile.read_text())
             profile = import_original(raw, where=str(args.profile))

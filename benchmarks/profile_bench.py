@@ -7,7 +7,7 @@ Two modes:
 - ``--synthetic`` (default when ``--model`` is not given): VGGT's global-attention shape, 24 layers × 16 heads of
   dim 64 on 128 frames of 5 special tokens + a 37×37 patch grid (518×518 input; N = 175,872 tokens), bf16 random
   q/k/v made on the GPU layer by layer, and 1024-channel DINO features; times the search alone (dense attention and
-  every candidate's scoring), i.e. :func:`saf3r_adapters.profiler.profile_qkv`, after a one-layer warm-up that
+  every candidate's scoring), i.e. :func:`saf3r_adapters.profiling.profiler.profile_qkv`, after a one-layer warm-up that
   compiles and autotunes the Triton kernels (timed apart: ``warmup_s``).
 - ``--model NAME --weights random|HUB_ID|PATH``: the real model built by its adapter, on random images (or
   ``--calib DIR ...``) at ``--resolution``; times :func:`saf3r_adapters.profile_model` on all scenes under bf16
@@ -29,8 +29,8 @@ from pathlib import Path
 
 import torch
 
-from saf3r_adapters.latency import latency_table
-from saf3r_adapters.profiler import layout_from_dict, profile_model, profile_qkv
+from saf3r_adapters.profiling.latency import latency_table
+from saf3r_adapters.profiling.profiler import layout_from_dict, profile_model, profile_qkv
 from saf3r_kernels import TokenLayout
 
 VGGT_LAYERS, VGGT_HEADS, VGGT_HEAD_DIM, VGGT_SPECIAL, DINO_DIM = 24, 16, 64, 5, 1024
@@ -90,8 +90,8 @@ def run_synthetic(args, device) -> dict:
 
 
 def run_model(args, device) -> dict:
-    from saf3r_adapters.calibration import load_calibration
-    from saf3r_adapters.registry import get_registry
+    from saf3r_adapters.profiling.calibration import load_calibration
+    from saf3r_adapters.core.registry import get_registry
 
     adapter = get_registry().adapter_for_model_name(args.model)
     model = adapter.build(args.model, args.weights, device)

@@ -7,17 +7,17 @@
 """
 __version__ = "0.1.0"
 
-from .errors import Saf3rError
-from .hookspecs import hookimpl
+from saf3r_adapters.core.errors import Saf3rError
+from saf3r_adapters.core.hookspecs import hookimpl
 
 # The rest of the public API imports torch: it is loaded on first use (PEP 562), so that `saf3r --help` and the
 # plugins' entry-point modules, which need only `hookimpl`, start without it.
 _LAZY = {
-    "Adapter": ".adapter", "Anchor": ".adapter", "AttnSite": ".adapter", "DinoTap": ".adapter",
-    "HeadParallel": ".parallel",
-    "builtin_profiles": ".loading", "load_profile": ".loading", "uniform_profile": ".loading",
-    "PatchHandle": ".patching", "patch": ".patching", "Profile": ".profile", "profile_model": ".profiler",
-    "get_registry": ".registry",
+    "Adapter": ".core.adapter", "Anchor": ".core.adapter", "AttnSite": ".core.adapter", "DinoTap": ".core.adapter",
+    "HeadParallel": ".running.parallel",
+    "builtin_profiles": ".core.loading", "load_profile": ".core.loading", "uniform_profile": ".core.loading",
+    "PatchHandle": ".core.patching", "patch": ".core.patching", "Profile": ".core.profile",
+    "profile_model": ".profiling.profiler", "get_registry": ".core.registry",
 }
 
 __all__ = sorted([*_LAZY, "Saf3rError", "hookimpl"])

@@ -48,11 +48,11 @@ from torch import nn
 
 from saf3r_kernels import spec_from_dict
 
-from .adapter import Adapter
-from .errors import Saf3rError
-from .loading import uniform_profile
-from .patching import patch
-from .profile import Profile
+from saf3r_adapters.core.adapter import Adapter
+from saf3r_adapters.core.errors import Saf3rError
+from saf3r_adapters.core.loading import uniform_profile
+from saf3r_adapters.core.patching import patch
+from saf3r_adapters.core.profile import Profile
 
 __all__ = ["AdapterContract", "ContractCase", "PreparedCase", "assert_layout_matches_positions",
            "assert_outputs_equal", "flatten_outputs", "recording_calls", "registered_cases", "relative_change"]
@@ -108,7 +108,7 @@ class ContractCase:
 def registered_cases() -> list[ContractCase]:
     """A case for every registered adapter that overrides :meth:`Adapter.tiny`; adapters whose upstream package
     is missing get a case that skips with the install command."""
-    from .registry import get_registry
+    from saf3r_adapters.core.registry import get_registry
 
     cases = []
     for name, adapter in sorted(get_registry().adapters.items()):
@@ -350,8 +350,7 @@ class AdapterContract:
     def test_head_chunked_attention_matches_the_whole_layer(self, saf3r_case: PreparedCase, monkeypatch):
         """saf3r's forwards prepare q/k and attend a chunk of heads at a time on long inputs; forcing one head
         per chunk on this tiny input must give the outputs of the whole-layer pass, dense and sparse."""
-        from . import attention
-
+        from saf3r_adapters.kit import attention
         for profile in ["dense", *saf3r_case.mixed_profiles()]:
             outputs = []
             for chunk_bytes in (1 << 62, 1):

@@ -89,7 +89,7 @@ def run_layer(plan: LayerPlan, q: torch.Tensor, k: torch.Tensor, v: torch.Tensor
     Args:
         q, k, v: ``[B, H, N, D]`` after the model's own q/k norm and RoPE; H = the number of heads in ``heads``.
         heads: which of the layer's heads q, k, v hold (default: all); attention forwards that prepare q and k a
-            chunk of heads at a time (see ``saf3r_adapters.attention``) call this once per chunk, in head order.
+            chunk of heads at a time (see ``saf3r_adapters.kit.attention``) call this once per chunk, in head order.
     Returns:
         ``[B, H, N, D]`` in v's dtype, head h computed by ``plan.specs[heads][h]``.
 

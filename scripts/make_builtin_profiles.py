@@ -13,9 +13,9 @@ import sys
 from pathlib import Path
 
 import saf3r_adapters as saf3r
-from saf3r_adapters.profile import provenance
-from saf3r_adapters.profiler import baseline_stride
-from saf3r_adapters.registry import get_registry
+from saf3r_adapters.core.profile import provenance
+from saf3r_adapters.profiling.profiler import baseline_stride
+from saf3r_adapters.core.registry import get_registry
 
 SPARSITY = 0.85
 FRAMES = 128

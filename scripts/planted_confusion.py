@@ -1,5 +1,5 @@
 """Planted-structure study: the profiler's confusion matrix (planted head type × chosen kernel kind) and the DINO
-Top-K index-source comparison, on synthetic Q/K/V (saf3r_adapters.synthetic).
+Top-K index-source comparison, on synthetic Q/K/V (saf3r_adapters.profiling.synthetic).
 
     python scripts/planted_confusion.py                      # sparsity 0.85, gaps 30 and 10
     python scripts/planted_confusion.py --sparsity 0.75 --gap 30 --seeds 0 1 2
@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 import collections
 
-from saf3r_adapters.synthetic import (FAMILY_OF_KIND, FAMILY_OF_TYPE, HEAD_TYPES, confusion, family_accuracy,
+from saf3r_adapters.profiling.synthetic import (FAMILY_OF_KIND, FAMILY_OF_TYPE, HEAD_TYPES, confusion, family_accuracy,
                                       mixed_head_types, planted_scene, profile_planted, source_study)
 
 KIND_ORDER = ("anchor_frame", "own_frame", "broadcast_anchor", "qprobe_topk", "dino_topk", "stride")

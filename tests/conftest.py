@@ -2,9 +2,7 @@
 import pytest
 
 import toy_adapter
-from saf3r_adapters import registry
-
-
+from saf3r_adapters.core import registry
 @pytest.fixture
 def toy_registry(monkeypatch):
     """The process-wide registry with entry-point autoloading off and only the toy plugin registered; the next

@@ -11,8 +11,9 @@ import torch
 import torch.distributed as dist
 
 import saf3r_adapters as saf3r
-from saf3r_adapters import Profile, registry
-from saf3r_adapters.parallel import map_tensors
+from saf3r_adapters import Profile
+from saf3r_adapters.core import registry
+from saf3r_adapters.running.parallel import map_tensors
 from saf3r_kernels import AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride
 
 MIXED_KERNELS = [Stride(stride=3), DinoTopK(topk=2, source="qk"), QProbeTopK(stride=4), DinoTopK(topk=2),

@@ -2,7 +2,7 @@
 import pytest
 
 import saf3r_adapters as saf3r
-from saf3r_adapters.registry import get_registry
+from saf3r_adapters.core.registry import get_registry
 
 
 def builtin_names():

@@ -9,7 +9,7 @@ import time
 import pytest
 
 import shared_data
-from saf3r_adapters import inference as I
+from saf3r_adapters.running import inference as I
 from saf3r_adapters.cli import EXIT_INTERRUPTED, main
 
 def da3_available() -> bool:
@@ -77,8 +77,8 @@ def test_help_does_not_import_torch():
 def test_an_unreachable_hub_is_probed_once_and_fails_fast(tmp_path, monkeypatch):
     from huggingface_hub import constants
 
-    from saf3r_adapters import hub
-    from saf3r_adapters.errors import Saf3rError
+    from saf3r_adapters.kit import hub
+    from saf3r_adapters.core.errors import Saf3rError
 
     probes = []
 
@@ -169,7 +169,7 @@ def test_a_multi_line_library_message_is_printed_as_one_line(tmp_path, capsys):
 
 
 def test_github_only_upstreams_say_so_with_the_exact_command(monkeypatch, capsys):
-    from saf3r_adapters.errors import Saf3rError
+    from saf3r_adapters.core.errors import Saf3rError
     from saf3r_vggt.adapter import VGGTAdapter
 
     monkeypatch.setattr(VGGTAdapter, "missing_upstream", lambda self: ["vggt"])

@@ -6,9 +6,9 @@ import pytest
 
 from saf3r_adapters import Saf3rError
 from saf3r_adapters.cli import main
-from saf3r_adapters.colmap_export import COLMAP_PIXEL_OFFSET, build_tracks, bundle_adjust, export_colmap
-from saf3r_adapters.demo_scene import render_demo_scene
-from saf3r_adapters.prediction import Prediction, unproject_depth
+from saf3r_adapters.running.colmap_export import COLMAP_PIXEL_OFFSET, build_tracks, bundle_adjust, export_colmap
+from saf3r_adapters.evaluation.demo_scene import render_demo_scene
+from saf3r_adapters.kit.prediction import Prediction, unproject_depth
 
 pycolmap = pytest.importorskip("pycolmap", reason='COLMAP export needs pycolmap: pip install "saf3r[colmap]"')
 
@@ -104,7 +104,7 @@ def test_noisy_geometry_keeps_only_agreeing_views_and_ba_does_not_increase_the_e
     assert np.mean([e.mean() for e in point_errors(rec)]) == pytest.approx(record["mean_reproj_px_after_ba"], rel=1e-4)
 
     tracks = build_tracks(pred, max_reproj_px=threshold)
-    from saf3r_adapters.colmap_export import to_reconstruction
+    from saf3r_adapters.running.colmap_export import to_reconstruction
 
     before = to_reconstruction(pred, NAMES, tracks)
     assert observation_errors(before).max() <= threshold

@@ -7,7 +7,7 @@ import textwrap
 from pathlib import Path
 
 import toy_adapter
-from saf3r_adapters.registry import get_registry, reset_registry
+from saf3r_adapters.core.registry import get_registry, reset_registry
 from saf3r_adapters.testing import AdapterContract, ContractCase, registered_cases
 
 pytest_plugins = ["saf3r_adapters.testing", "pytester"]

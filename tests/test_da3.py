@@ -11,7 +11,7 @@ import torch
 
 import saf3r_adapters as saf3r
 from saf3r_adapters import Profile, Saf3rError
-from saf3r_adapters.registry import get_registry
+from saf3r_adapters.core.registry import get_registry
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride,
                            TokenLayout)
 import shared_data
@@ -116,7 +116,7 @@ def test_depth_anything_3_wrapper(small):
 
 
 def test_matches_does_not_import_upstream():
-    code = ("import sys, torch; from saf3r_adapters.registry import get_registry; "
+    code = ("import sys, torch; from saf3r_adapters.core.registry import get_registry; "
             "a = get_registry().adapter('da3'); assert not a.matches(torch.nn.Linear(2, 2)); "
             "assert 'depth_anything_3' not in sys.modules, 'matches() imported depth_anything_3'")
     subprocess.run([sys.executable, "-c", code], check=True)

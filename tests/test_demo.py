@@ -7,8 +7,8 @@ import sys
 import numpy as np
 import pytest
 
-from saf3r_adapters.demo_scene import look_at, render_demo_scene
-from saf3r_adapters.prediction import camera_centers, unproject_depth
+from saf3r_adapters.evaluation.demo_scene import look_at, render_demo_scene
+from saf3r_adapters.kit.prediction import camera_centers, unproject_depth
 
 
 @pytest.fixture(scope="module")
@@ -18,8 +18,7 @@ def scene():
 
 def test_depth_lands_on_the_surfaces(scene):
     """Every unprojected pixel lies on a wall, the box or the sphere (signed distances ~ 0)."""
-    from saf3r_adapters import demo_scene as D
-
+    from saf3r_adapters.evaluation import demo_scene as D
     p = unproject_depth(scene.depth, scene.intrinsics, scene.cam_from_world).reshape(-1, 3).astype(np.float64)
     room = np.minimum(p - D.ROOM_MIN, D.ROOM_MAX - p).min(axis=1)
     q = np.abs(p - (D.BOX_MIN + D.BOX_MAX) / 2) - (D.BOX_MAX - D.BOX_MIN) / 2

@@ -4,9 +4,9 @@ import json
 import numpy as np
 import pytest
 
-from saf3r_adapters.demo_scene import render_demo_scene
-from saf3r_adapters.exports import CAMERA_CONVENTION, confident_points, export_prediction
-from saf3r_adapters.prediction import Prediction, unproject_depth
+from saf3r_adapters.evaluation.demo_scene import render_demo_scene
+from saf3r_adapters.running.exports import CAMERA_CONVENTION, confident_points, export_prediction
+from saf3r_adapters.kit.prediction import Prediction, unproject_depth
 
 plyfile = pytest.importorskip("plyfile", reason="exports need plyfile: pip install plyfile")
 trimesh = pytest.importorskip("trimesh", reason="exports need trimesh: pip install trimesh")

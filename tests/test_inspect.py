@@ -4,10 +4,10 @@ import pytest
 import torch
 
 from saf3r_adapters import Profile, Saf3rError, load_profile
-from saf3r_adapters.registry import get_registry
+from saf3r_adapters.core.registry import get_registry
 from saf3r_adapters.cli import main as cli_main
-from saf3r_adapters.cli_commands.inspect import code, report, stated_layout
-from saf3r_adapters.profiler import profile_qkv
+from saf3r_adapters.cli.commands.inspect import code, report, stated_layout
+from saf3r_adapters.profiling.profiler import profile_qkv
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride,
                            TokenLayout)
 

@@ -2,7 +2,7 @@
 
 The oracle builds, for every kind that is a masked attention, the boolean ``[B, H, N, N]`` matrix of allowed
 (query, key) pairs from the kind's definition (saf3r_kernels/specs.py docstrings, the original-SAF3R semantics in
-saf3r_adapters/seed_import.py) and computes softmax(QKᵀ/√D, masked)·V in float64. It uses only the layout's
+saf3r_adapters/core/seed_import.py) and computes softmax(QKᵀ/√D, masked)·V in float64. It uses only the layout's
 fields, none of its index helpers. Test style of flash-attention: the kernel's error against the float64 oracle
 must be at most twice the error of a same-dtype PyTorch baseline (SDPA with the oracle's mask), plus a tiny
 floor for fp32.

@@ -1,4 +1,4 @@
-"""Measured latency tables (saf3r_adapters.latency) and the profiler's time budget: a CPU table measured here,
+"""Measured latency tables (saf3r_adapters.profiling.latency) and the profiler's time budget: a CPU table measured here,
 its estimates and lookup, where tables are found, the time-budgeted search and `saf3r profile --budget time`."""
 import dataclasses
 import json
@@ -7,12 +7,12 @@ import math
 import pytest
 
 from saf3r_adapters import Profile
-from saf3r_adapters import latency as latency_module
+from saf3r_adapters.profiling import latency as latency_module
 from saf3r_adapters.cli import main as cli_main
-from saf3r_adapters.errors import Saf3rError
-from saf3r_adapters.latency import LatencyTable, device_name, latency_table, measure_latency_table
-from saf3r_adapters.profiler import profile_qkv
-from saf3r_adapters.synthetic import planted_scene
+from saf3r_adapters.core.errors import Saf3rError
+from saf3r_adapters.profiling.latency import LatencyTable, device_name, latency_table, measure_latency_table
+from saf3r_adapters.profiling.profiler import profile_qkv
+from saf3r_adapters.profiling.synthetic import planted_scene
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride,
                            TokenLayout)
 

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from saf3r_adapters import Saf3rError
-from saf3r_adapters import metrics as M
-from saf3r_adapters.prediction import camera_centers, invert_rigid, unproject_depth
+from saf3r_adapters.evaluation import metrics as M
+from saf3r_adapters.kit.prediction import camera_centers, invert_rigid, unproject_depth
 
 pytest.importorskip("scipy", reason="metrics need scipy: pip install scipy")
 

@@ -21,11 +21,11 @@ import torch
 from PIL import Image
 
 from saf3r_adapters import Profile, Saf3rError
-from saf3r_adapters import inference as I
+from saf3r_adapters.running import inference as I
 from saf3r_adapters.cli import main as cli_main
-from saf3r_adapters.exports import EXPORT_FILES, export_prediction
-from saf3r_adapters.imaging import IMAGENET_MEAN, IMAGENET_STD, normalize
-from saf3r_adapters.prediction import invert_rigid, unproject_depth
+from saf3r_adapters.running.exports import EXPORT_FILES, export_prediction
+from saf3r_adapters.kit.imaging import IMAGENET_MEAN, IMAGENET_STD, normalize
+from saf3r_adapters.kit.prediction import invert_rigid, unproject_depth
 from saf3r_mapanything.adapter import MapAnythingAdapter
 from saf3r_pi3.adapter import Pi3Adapter
 from saf3r_vggt.adapter import VGGTAdapter

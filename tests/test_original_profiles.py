@@ -11,8 +11,7 @@ import pytest
 import saf3r_adapters as saf3r
 import shared_data
 from saf3r_adapters import Saf3rError
-from saf3r_adapters import original_profiles as O
-
+from saf3r_adapters.core import original_profiles as O
 LOCAL_COPIES = {"vggt": "vggt.json", "pi3": "pi3.json", "da3-giant": "da3-giant.json",
                 "da3-giant-adjusted": "da3-giant-adjusted.json"}
 EXPECTED = {"vggt": ("vggt", 24, 16), "pi3": ("pi3", 18, 16), "da3-giant": ("da3-giant", 14, 24),

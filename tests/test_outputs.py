@@ -1,4 +1,4 @@
-"""The one output rule (saf3r_adapters.outputs) and every writing command under it: nothing saf3r did not write is
+"""The one output rule (saf3r_adapters.running.outputs) and every writing command under it: nothing saf3r did not write is
 deleted, inputs are never written over, missing parents are created, a failure leaves the target as it was."""
 import json
 import shutil
@@ -8,8 +8,8 @@ import pytest
 
 from saf3r_adapters import Saf3rError
 from saf3r_adapters.cli import main
-from saf3r_adapters.outputs import MANIFEST, output_file, output_folder
-from saf3r_adapters.profile import Profile
+from saf3r_adapters.running.outputs import MANIFEST, output_file, output_folder
+from saf3r_adapters.core.profile import Profile
 from saf3r_kernels import Dense, Stride
 import shared_data
 

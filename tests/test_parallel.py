@@ -1,4 +1,4 @@
-"""Head-parallel global attention (saf3r_adapters.parallel): frame shards, the LPT head assignment, and outputs equal
+"""Head-parallel global attention (saf3r_adapters.running.parallel): frame shards, the LPT head assignment, and outputs equal
 to the single-process run on 2 and 4 gloo processes (tiny VGGT, π³, DA3; dense and mixed profiles; odd frame counts,
 uneven shards, batch 2) and through `saf3r run` across two torchrun "nodes"."""
 import importlib.util
@@ -18,8 +18,8 @@ import torch.distributed as dist
 import parallel_cases
 import saf3r_adapters as saf3r
 from saf3r_adapters import Profile, Saf3rError
-from saf3r_adapters.cli_commands.run import without_option
-from saf3r_adapters.parallel import FrameShard, assign_heads, qk_index_sources, torchrun_command
+from saf3r_adapters.cli.commands.run import without_option
+from saf3r_adapters.running.parallel import FrameShard, assign_heads, qk_index_sources, torchrun_command
 from saf3r_kernels import Dense, DinoTopK, Skip, Stride, TokenLayout
 
 REPO = Path(__file__).resolve().parents[1]

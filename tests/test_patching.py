@@ -34,8 +34,8 @@ def test_the_per_input_index_is_released_after_the_last_layer_that_reads_it(toy_
 
     from saf3r_kernels import KernelContext
 
-    from saf3r_adapters import patching
-    from saf3r_adapters.profile import Profile
+    from saf3r_adapters.core import patching
+    from saf3r_adapters.core.profile import Profile
     from saf3r_kernels import DinoTopK, Stride
 
     cache_sizes = []
@@ -69,7 +69,8 @@ def test_head_groups_run_on_views_of_consecutive_heads():
 def test_lean_attention_chunks_every_layer_and_changes_no_output(toy_registry, toy_model, monkeypatch):
     import torch
 
-    from saf3r_adapters import attention
+    from saf3r_adapters.core import patching
+    from saf3r_adapters.kit import attention
 
     images = torch.randn(1, 3, 3, 8, 12)
     profile = saf3r.uniform_profile(toy_model, "stride", stride=2)
@@ -77,8 +78,8 @@ def test_lean_attention_chunks_every_layer_and_changes_no_output(toy_registry, t
         whole = toy_model(images)
     monkeypatch.setattr(attention, "HEAD_CHUNK_BYTES", 1)  # one head per chunk
     calls = []
-    real = saf3r.patching.run_layer
-    monkeypatch.setattr(saf3r.patching, "run_layer", lambda *a, **kw: calls.append(kw["heads"]) or real(*a, **kw))
+    real = patching.run_layer
+    monkeypatch.setattr(patching, "run_layer", lambda *a, **kw: calls.append(kw["heads"]) or real(*a, **kw))
     with saf3r.patch(toy_model, profile, lean_attention=True):
         lean = toy_model(images)
     assert calls == [slice(0, 1), slice(1, 2)] * 2  # every layer, a head at a time

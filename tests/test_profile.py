@@ -8,7 +8,7 @@ import yaml
 
 import saf3r_adapters as saf3r
 from saf3r_adapters import Profile, Saf3rError
-from saf3r_adapters.adapter import AttnSite
+from saf3r_adapters.core.adapter import AttnSite
 from saf3r_kernels import AnchorFrame, Dense, DinoTopK, QProbeTopK, Skip, Stride, TokenLayout
 from toy_adapter import ToyAdapter
 

@@ -12,13 +12,13 @@ from PIL import Image
 
 import saf3r_adapters as saf3r
 from saf3r_adapters import Profile, Saf3rError, patch, profile_model
-from saf3r_adapters.calibration import (CalibrationScene, eth3d_scene_images, find_scenes, list_images,
+from saf3r_adapters.profiling.calibration import (CalibrationScene, eth3d_scene_images, find_scenes, list_images,
                                         load_calibration, scene_inputs, uniform_sample)
 from saf3r_adapters.cli import main as cli_main
-from saf3r_adapters.datasets import uniform_frame_indices
-from saf3r_adapters.profiler import (TIE_ATOL, TIE_RTOL, HeadSearch, baseline_stride, default_candidates,
+from saf3r_adapters.evaluation.datasets import uniform_frame_indices
+from saf3r_adapters.profiling.profiler import (TIE_ATOL, TIE_RTOL, HeadSearch, baseline_stride, default_candidates,
                                      layout_from_dict, profile_qkv, select_head)
-from saf3r_adapters.synthetic import planted_scene
+from saf3r_adapters.profiling.synthetic import planted_scene
 from saf3r_kernels import (AnchorFrame, Dense, DinoTopK, KernelContext, KernelSpec, LayerPlan, QProbeTopK,
                            Stride, TokenLayout, run_layer)
 from toy_adapter import ToyAdapter
@@ -186,7 +186,7 @@ def test_qk_dino_heads_get_at_inference_the_index_they_were_scored_with(owner):
 def test_profile_model_scores_each_dino_source_as_the_patched_forward_runs_it(toy):
     """Through the model: a profile whose every head runs one candidate, patched, gives every head the NMSE the
     search recorded for that candidate (the q·k index of head 0 of layer 0, reused by the later layers)."""
-    from saf3r_adapters.patching import PatchHandle
+    from saf3r_adapters.core.patching import PatchHandle
 
     scene = toy_scenes(1)[0]
     specs = [DinoTopK(topk=2, source="qk"), DinoTopK(topk=2, source="dino")]

@@ -13,8 +13,10 @@ import torch.nn.functional as F
 
 import saf3r_adapters as saf3r
 import toy_adapter
-from saf3r_adapters import Saf3rError, hookimpl, hookspecs, registry
-from saf3r_adapters.registry import ENTRY_POINT_GROUP, Registry
+from saf3r_adapters import Saf3rError, hookimpl
+from saf3r_adapters.core import hookspecs
+from saf3r_adapters.core import registry
+from saf3r_adapters.core.registry import ENTRY_POINT_GROUP, Registry
 from saf3r_kernels import KernelContext, KernelSpec, LayerPlan, TokenLayout, run_layer, spec_from_dict
 from saf3r_kernels.reference import REFERENCE
 from saf3r_kernels.specs import KINDS

@@ -8,7 +8,7 @@ import pytest
 
 import shared_data
 from saf3r_adapters.cli import main
-from saf3r_adapters.profile import Profile
+from saf3r_adapters.core.profile import Profile
 
 pytest.importorskip("depth_anything_3", reason="DA3-small runs need: pip install depth-anything-3 --no-deps")
 

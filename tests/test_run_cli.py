@@ -10,11 +10,11 @@ import pytest
 
 from saf3r_adapters import Saf3rError
 from saf3r_adapters.cli import main
-from saf3r_adapters.datasets import (evaluate_scene, load_scenes, parse_colmap_images, quat_wxyz_to_matrix,
+from saf3r_adapters.evaluation.datasets import (evaluate_scene, load_scenes, parse_colmap_images, quat_wxyz_to_matrix,
                                      summarize)
-from saf3r_adapters.demo_scene import BOX_MAX, BOX_MIN, ROOM_MAX, ROOM_MIN, SPHERE_CENTER, SPHERE_RADIUS
-from saf3r_adapters.demo_scene import render_demo_scene
-from saf3r_adapters.prediction import Prediction, invert_rigid, unproject_depth
+from saf3r_adapters.evaluation.demo_scene import BOX_MAX, BOX_MIN, ROOM_MAX, ROOM_MIN, SPHERE_CENTER, SPHERE_RADIUS
+from saf3r_adapters.evaluation.demo_scene import render_demo_scene
+from saf3r_adapters.kit.prediction import Prediction, invert_rigid, unproject_depth
 import shared_data
 
 KITCHEN = shared_data.KITCHEN
@@ -129,7 +129,7 @@ def unknown_model(tmp, kitchen):
 
 
 def profile_for_another_model(tmp, kitchen):
-    from saf3r_adapters.profile import Profile
+    from saf3r_adapters.core.profile import Profile
     from saf3r_kernels import Dense
 
     Profile(adapter="vggt", model="vggt", num_heads=16, layers=[[Dense()] * 16] * 24).save(tmp / "vggt.yaml")

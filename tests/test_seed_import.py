@@ -8,7 +8,7 @@ import yaml
 
 import saf3r_adapters as saf3r
 from saf3r_adapters import Profile, Saf3rError
-from saf3r_adapters.seed_import import import_original, is_original_format
+from saf3r_adapters.core.seed_import import import_original, is_original_format
 from saf3r_kernels import AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride
 import shared_data
 

@@ -13,7 +13,7 @@ import pytest
 import torch
 
 from saf3r_adapters import Saf3rError
-from saf3r_adapters.synthetic import (FAMILY_OF_KIND, FAMILY_OF_TYPE, HEAD_TYPES, confusion, family_accuracy,
+from saf3r_adapters.profiling.synthetic import (FAMILY_OF_KIND, FAMILY_OF_TYPE, HEAD_TYPES, confusion, family_accuracy,
                                       mixed_head_types, planted_scene, profile_planted, source_study)
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelContext, LayerPlan, OwnFrame,
                            QProbeTopK, Stride, run_layer)

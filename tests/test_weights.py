@@ -1,4 +1,4 @@
-"""saf3r_adapters.weights: building a PyTorchModelHubMixin model from a Hub id, a local folder or file, or random
+"""saf3r_adapters.kit.weights: building a PyTorchModelHubMixin model from a Hub id, a local folder or file, or random
 init — every failure one Saf3rError. Uses a small mixin model; VGGT/π³ specifics are in their own tests."""
 import pytest
 import torch
@@ -6,7 +6,7 @@ from huggingface_hub import PyTorchModelHubMixin
 from torch import nn
 
 from saf3r_adapters import Saf3rError
-from saf3r_adapters.weights import build_hub_model
+from saf3r_adapters.kit.weights import build_hub_model
 
 
 class Small(nn.Module, PyTorchModelHubMixin):

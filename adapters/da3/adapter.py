@@ -35,14 +35,14 @@ from torch import nn
 
 import saf3r_adapters
 from saf3r_adapters import Anchor, AttnSite, DinoTap, Saf3rError
-from saf3r_adapters.imaging import IMAGENET_MEAN, IMAGENET_STD
+from saf3r_adapters.kit.imaging import IMAGENET_MEAN, IMAGENET_STD
 from saf3r_kernels import TokenLayout
 
 # depth_anything_3 prints INFO lines on stdout, with a level its logger reads once, at import: keep stdout for
 # saf3r's own output unless the user sets DA3_LOG_LEVEL.
 os.environ.setdefault("DA3_LOG_LEVEL", "WARN")
 
-PATCH_SIZE = 14
+from .io import PATCH_SIZE  # noqa: E402  (one definition, beside the input rule)
 DEFAULT_REF_VIEW_STRATEGY = "saddle_balanced"  # DepthAnything3Net.forward's default
 
 # Released ViT configurations: (depth, dim, heads) -> size name, and the alt_start of the any-view models.
@@ -190,7 +190,7 @@ class DA3Adapter(saf3r_adapters.Adapter):
         """DA3's ``Attention.forward(x, pos=None, attn_mask=None)`` is DINOv2-style (qkv, LayerNorm q/k norms,
         RoPE, SDPA, proj), so the default replacement fits; ``attn_mask`` (never set by DA3's own forward) has no
         sparse counterpart and is refused."""
-        from saf3r_adapters.attention import dinov2_attention_forward
+        from saf3r_adapters.kit.attention import dinov2_attention_forward
 
         inner = dinov2_attention_forward(site.module, attend)
 
@@ -343,7 +343,7 @@ def _build_net(model_name: str, device: torch.device) -> tuple[nn.Module, tuple[
         for name in _GS_MODULES:
             anyview.pop(name)
         dropped = tuple(f"{prefix}{name}." for name in _GS_MODULES)
-    from saf3r_adapters.weights import construction_device
+    from saf3r_adapters.kit.weights import construction_device
 
     with construction_device(device):  # on meta: no memory, DINOv2's drop-path schedule still computed on CPU
         net = create_object(config)
@@ -389,7 +389,7 @@ def _read_weights(model_name: str, weights: str) -> dict[str, torch.Tensor]:
 
 
 def _hub_file(repo_id: str, filename: str) -> str:
-    from saf3r_adapters.loading import _hf_download
+    from saf3r_adapters.core.loading import _hf_download
 
     try:
         return _hf_download(f"hf://{repo_id}/{filename}",

@@ -26,11 +26,12 @@ from typing import Any, Sequence
 import torch
 
 from saf3r_adapters import Saf3rError
-from saf3r_adapters.imaging import (IMAGENET_MEAN, IMAGENET_STD, first_in_batch, load_rgb, normalize, to_tensor,
+from saf3r_adapters.kit.imaging import (IMAGENET_MEAN, IMAGENET_STD, first_in_batch, load_rgb, normalize, to_tensor,
                                     to_uint8_rgb)
-from saf3r_adapters.prediction import Prediction, unproject_depth
+from saf3r_adapters.kit.prediction import Prediction, unproject_depth
 
-from .adapter import PATCH_SIZE
+PATCH_SIZE = 14
+"""DA3's ViT patch size: the input rule rounds to it, and the adapter's token layout divides by it."""
 
 DEFAULT_PROCESS_RES = 504
 

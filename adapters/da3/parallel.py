@@ -1,4 +1,4 @@
-"""Depth Anything 3 under head parallelism (:mod:`saf3r_adapters.parallel`): what is not frame-local in DA3.
+"""Depth Anything 3 under head parallelism (:mod:`saf3r_adapters.running.parallel`): what is not frame-local in DA3.
 
 - Reference view. With at least ``THRESH_FOR_REF_SELECTION`` frames and no camera input, the ViT picks a reference
   view from the class tokens of *all* frames (output of ``blocks[alt_start - 2]``) and moves it to sequence
@@ -21,7 +21,7 @@ from __future__ import annotations
 import torch
 
 from saf3r_adapters import Saf3rError
-from saf3r_adapters.parallel import FramePlan
+from saf3r_adapters.running.parallel import FramePlan
 
 
 class DA3FramePlan(FramePlan):

@@ -34,7 +34,7 @@ import torch
 from torch import nn
 
 from saf3r_adapters import Adapter, Anchor, AttnSite, DinoTap, Saf3rError
-from saf3r_adapters.adapter import Attend
+from saf3r_adapters.core.adapter import Attend
 from saf3r_kernels import TokenLayout
 
 UPSTREAM_COMMIT = "f7ebafb4d8349776705aaa686cf928988d1bd7f4"
@@ -150,7 +150,7 @@ class MapAnythingAdapter(Adapter):
                 f"the mapanything package is installed but its full model does not import ({exc}); it needs the "
                 "upstream's own dependencies: pip install timm torchvision opencv-python-headless hydra-core")
             raise Saf3rError(f"cannot build {model_name!r} from {weights!r}: {problem}") from None
-        from saf3r_adapters.weights import build_hub_model
+        from saf3r_adapters.kit.weights import build_hub_model
 
         needs_config = weights == "random" or Path(weights).expanduser().is_file()
         init_kwargs = released_config(HUB_IDS[model_name], MapAnything) if needs_config else {}
@@ -237,7 +237,7 @@ def uniception_attention_forward(attn: nn.Module, attend: Attend) -> Callable:
     sequence length N; on in the ``*_escaling`` configs), then ``attend(q, k, v)`` on ``[B, H, N, D]`` where it
     calls SDPA, then ``proj``, ``proj_drop``.
 
-    Not :func:`saf3r_adapters.attention.dinov2_attention_forward`: that one reads positions as ``pos`` and applies
+    Not :func:`saf3r_adapters.kit.attention.dinov2_attention_forward`: that one reads positions as ``pos`` and applies
     ``rope``, reshapes heads from the model dim rather than ``head_dim`` (uniception's ``latent_attn_dim`` may
     differ), and has no q scaling. Upstream passes ``scale=self.scale`` to SDPA and the kernels use SDPA's default
     ``1/sqrt(D)`` (a module with another scale is refused by ``global_sites``); the dense path is then bitwise
@@ -295,7 +295,7 @@ def released_config(repo_id: str, model_class: type) -> dict:
     from huggingface_hub import hf_hub_download
     from huggingface_hub.errors import LocalEntryNotFoundError
 
-    from saf3r_adapters.hub import offline_unless_reachable
+    from saf3r_adapters.kit.hub import offline_unless_reachable
 
     offline_unless_reachable()
     try:

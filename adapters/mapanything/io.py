@@ -35,8 +35,8 @@ import numpy as np
 import torch
 
 from saf3r_adapters import Saf3rError
-from saf3r_adapters.imaging import load_rgb, normalize, to_tensor, to_uint8_rgb
-from saf3r_adapters.prediction import Prediction, invert_rigid
+from saf3r_adapters.kit.imaging import load_rgb, normalize, to_tensor, to_uint8_rgb
+from saf3r_adapters.kit.prediction import Prediction, invert_rigid
 
 DEFAULT_RESOLUTION_SET = 518
 RESOLUTION_MAPPINGS = {

@@ -16,9 +16,9 @@ import torch
 from torch import nn
 
 from saf3r_adapters import Adapter, AttnSite, DinoTap, Saf3rError
-from saf3r_adapters.adapter import Attend
-from saf3r_adapters.attention import dinov2_attention_forward
-from saf3r_adapters.vit import dinov2_patch_tokens, images_layout
+from saf3r_adapters.core.adapter import Attend
+from saf3r_adapters.kit.attention import dinov2_attention_forward
+from saf3r_adapters.kit.vit import dinov2_patch_tokens, images_layout
 from saf3r_kernels import TokenLayout
 
 UPSTREAM_COMMIT = "9fa3ddb3f8d53041f8b2738df404f62223bbaa7b"
@@ -80,7 +80,7 @@ class Pi3Adapter(Adapter):
     def frame_parallel(self, model: nn.Module):
         """π³ is frame-local outside its global blocks (the same register tokens for every frame, per-frame point,
         confidence and camera decoders), so head parallelism only splits ``imgs`` and gathers the outputs."""
-        from saf3r_adapters.parallel import FramePlan
+        from saf3r_adapters.running.parallel import FramePlan
 
         plan = FramePlan()
         plan.images_arg = "imgs"  # Pi3.forward(imgs)
@@ -106,7 +106,7 @@ class Pi3Adapter(Adapter):
         self.require_upstream()
         from pi3.models.pi3 import Pi3
 
-        from saf3r_adapters.weights import build_hub_model
+        from saf3r_adapters.kit.weights import build_hub_model
 
         return build_hub_model(Pi3, weights, device)
 

@@ -15,7 +15,7 @@ import torch
 from torch import nn
 
 from saf3r_adapters import Adapter, Anchor, AttnSite, DinoTap, Saf3rError
-from saf3r_adapters.vit import dinov2_patch_tokens, images_layout
+from saf3r_adapters.kit.vit import dinov2_patch_tokens, images_layout
 from saf3r_kernels import TokenLayout
 
 UPSTREAM_COMMIT = "44b3afbd1869d8bde4894dd8ea1e293112dd5eba"
@@ -94,7 +94,7 @@ class VGGTAdapter(Adapter):
         self.require_upstream()
         from vggt.models.vggt import VGGT
 
-        from saf3r_adapters.weights import build_hub_model
+        from saf3r_adapters.kit.weights import build_hub_model
 
         return build_hub_model(VGGT, weights, device)
 

@@ -28,8 +28,8 @@ from typing import Any, Sequence
 import torch
 
 from saf3r_adapters import Saf3rError
-from saf3r_adapters.imaging import first_in_batch, load_rgb, to_tensor, to_uint8_rgb
-from saf3r_adapters.prediction import Prediction, unproject_depth
+from saf3r_adapters.kit.imaging import first_in_batch, load_rgb, to_tensor, to_uint8_rgb
+from saf3r_adapters.kit.prediction import Prediction, unproject_depth
 
 PATCH_SIZE = 14
 DEFAULT_TARGET_SIZE = 518

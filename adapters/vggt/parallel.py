@@ -1,4 +1,4 @@
-"""VGGT under head parallelism (:mod:`saf3r_adapters.parallel`): what is not frame-local in VGGT.
+"""VGGT under head parallelism (:mod:`saf3r_adapters.running.parallel`): what is not frame-local in VGGT.
 
 - Frame 0 is special: the aggregator gives it its own camera and register tokens (``camera_token[:, 0]``,
   ``register_token[:, 0]``; every other frame gets index 1), chosen by position in the aggregator's input. A rank
@@ -12,7 +12,7 @@
 from __future__ import annotations
 
 from saf3r_adapters import Saf3rError
-from saf3r_adapters.parallel import FramePlan, map_tensors
+from saf3r_adapters.running.parallel import FramePlan, map_tensors
 
 _FIRST_FRAME_PARAMETERS = ("camera_token", "register_token")
 

@@ -1,0 +1,124 @@
+"""``saf3r demo``: the built-in end-to-end example, offline. Renders a procedural room with exact ground truth, runs
+DA3-small dense and sparse, and writes exports, metrics and a one-page report."""
+from __future__ import annotations
+
+NAME = "demo"
+HELP = ("offline end-to-end demo: render a procedural multi-view scene with ground truth, run DA3-small dense and "
+        "sparse, write exports, metrics (JSON) and a one-page report (PNG)")
+
+MODEL = "da3-small"
+HUB_ID = "depth-anything/DA3-SMALL"
+SPARSE_PROFILE = "uniform:stride,stride=4"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--out", default="saf3r_demo", metavar="DIR", help="output folder (default: saf3r_demo)")
+    parser.add_argument("--overwrite", action="store_true", help="replace what an earlier saf3r run wrote in --out (other files there are kept)")
+    parser.add_argument("--views", type=int, default=8, help="number of rendered views (default: 8)")
+    parser.add_argument("--height", type=int, default=140, help="image height in pixels (default: 140)")
+    parser.add_argument("--width", type=int, default=182, help="image width in pixels (default: 182)")
+    parser.add_argument("--profile", default=SPARSE_PROFILE,
+                        help=f"sparse profile, as in `saf3r run` (default: {SPARSE_PROFILE})")
+    parser.add_argument("--weights", default=None,
+                        help=f"DA3-small weights (default: {HUB_ID} if it is in the local Hugging Face cache, "
+                             "else a seeded random init; the demo never downloads)")
+    parser.add_argument("--device", default=None, help="torch device (default: cuda if available, else cpu)")
+    parser.add_argument("--seed", type=int, default=None,
+                        help="seed of the random init when the weights are not cached (default: 0)")
+    parser.add_argument("--quiet", action="store_true", help="no progress messages on stderr")
+
+
+def cached_weights() -> str | None:
+    """The local snapshot folder of DA3-small's Hub weights, if the Hugging Face cache has them (no network)."""
+    from pathlib import Path
+
+    from huggingface_hub import try_to_load_from_cache
+
+    found = try_to_load_from_cache(HUB_ID, "model.safetensors")
+    return str(Path(found).parent) if isinstance(found, str) else None
+
+
+def scene_metrics(pred, scene) -> dict[str, float]:
+    """A prediction against the rendered ground truth: pose AUC (VGGT convention), ATE / ARE / RPE after Sim(3),
+    depth AbsRel / δ<1.25 after median scaling."""
+    from saf3r_adapters.evaluation import metrics as M
+    return {**M.pose_auc_metrics(pred.cam_from_world, scene.cam_from_world, "vggt"),
+            **M.trajectory_errors(pred.cam_from_world, scene.cam_from_world),
+            **M.depth_metrics(pred.depth, scene.depth)}
+
+
+def run(args) -> int:
+    import json
+    import sys
+    from pathlib import Path
+
+    from saf3r_adapters.running import inference as I
+    from saf3r_adapters.evaluation.demo_scene import render_demo_scene, write_scene
+    from saf3r_adapters.core.errors import Saf3rError
+    from saf3r_adapters.running.exports import export_prediction
+    from saf3r_adapters.evaluation.metrics import prediction_deviation
+    from saf3r_adapters.running.outputs import output_folder
+    from saf3r_adapters.running.report import write_report
+
+    from saf3r_adapters.cli.commands.eval import format_table
+    from saf3r_adapters.cli.commands.run import announce_weights, deviation_parts, log, seed_of
+
+    if args.views < 3:
+        raise Saf3rError(f"--views must be at least 3 (trajectory metrics need non-collinear cameras), "
+                         f"got {args.views}")
+    device = I.resolve_device(args.device)
+    weights = args.weights or cached_weights() or "random"
+    with output_folder(args.out, args.overwrite) as stage:
+        log(args, f"rendering {args.views} views of {args.width}x{args.height} pixels")
+        scene = render_demo_scene(args.views, args.height, args.width)
+        paths = write_scene(scene, stage / "scene")
+        log(args, f"building {MODEL} on {device}")
+        seed = seed_of(args)
+        adapter, model, weights = I.load_model(MODEL, weights, device, seed)
+        announce_weights(args, weights, seed)
+        profile = I.resolve_profile(args.profile, model, adapter)
+        inputs = adapter.preprocess(model, paths, max(args.height, args.width))
+        dtype = I.resolve_dtype("auto", device)
+        progress = not args.quiet and sys.stderr.isatty()
+        results = {}
+        for name, run_profile in (("dense", None), ("sparse", profile)):
+            log(args, f"running {name}")
+            results[name] = I.run_model(adapter, model, inputs, run_profile, dtype, label=name, progress=progress,
+                                        warmup=I.default_warmup(device))
+        names = [p.name for p in paths]
+        for name, result in results.items():
+            (stage / name).mkdir()
+            export_prediction(stage / name, result.prediction, names, seed=seed)
+        dense, sparse = results["dense"], results["sparse"]
+        speedup_line = I.speedup_line(dense.stats, sparse.stats)
+        record = {
+            "model": MODEL, "weights": weights, "pretrained": weights != "random", "seed": seed,
+            "profile": args.profile,
+            "views": args.views, "image_size": [args.height, args.width],
+            "vs_ground_truth": {name: scene_metrics(r.prediction, scene) for name, r in results.items()},
+            "sparse_vs_dense": prediction_deviation(sparse.prediction, dense.prediction),
+            "runs": {name: r.stats.to_dict() for name, r in results.items()},
+            "speedup": I.speedup(dense.stats, sparse.stats), "speedup_measured": speedup_line,
+        }
+        (stage / "metrics.json").write_text(json.dumps(record, indent=1))
+        profile.save(stage / "profile.yaml")
+        table = format_table(record["vs_ground_truth"])
+        note = (f"weights: RANDOM INIT (seed {seed}) - pretrained DA3-small weights are not in the local cache and "
+                "the demo does not download, so depth and poses are not meaningful; the pipeline, sparsity and "
+                "timing are real" if weights == "random" else f"weights: {weights}")
+        write_report(stage / "report.png", f"saf3r demo: {MODEL}, dense vs {args.profile}", note,
+                     profile, scene.images, {"dense": dense.prediction.depth, "sparse": sparse.prediction.depth},
+                     {"dense": dense.stats.seconds, "sparse": sparse.stats.seconds},
+                     [f"sparsity {100 * sparse.stats.sparsity:.1f}% of global-attention FLOPs",
+                      speedup_line, "", "vs ground truth:", table, "",
+                      "sparse vs dense:", *(f"  {p}" for p in deviation_parts(record["sparse_vs_dense"]))],
+                     ground_truth=scene.depth)
+    print(f"saf3r demo: {MODEL}, weights: {I.describe_weights(weights, seed)}")
+    for result in results.values():
+        print(f"  {result.stats.summary()}")
+    print(f"  {speedup_line}")
+    print(f"  sparse vs dense: {', '.join(deviation_parts(record['sparse_vs_dense']))}")
+    print("  vs ground truth:")
+    print("\n".join(f"    {line}" for line in table.splitlines()))
+    print(f"  wrote {Path(args.out)}/: report.png, metrics.json, profile.yaml, scene/, dense/, sparse/")
+    return 0

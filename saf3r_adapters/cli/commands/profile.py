@@ -1,0 +1,81 @@
+"""``saf3r profile``: search each global-attention head's kernel on calibration images and write a profile."""
+from __future__ import annotations
+
+NAME = "profile"
+HELP = ("profile a model's global-attention heads on calibration images (per-head NMSE under the FLOP or measured-"
+        "time budget of a uniform stride at the target sparsity) and write a saf3r profile")
+
+DTYPES = {"fp32": "float32", "bf16": "bfloat16", "fp16": "float16"}
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--model", required=True, help="model name, e.g. vggt, pi3, da3-small (see `saf3r adapters`)")
+    parser.add_argument("--weights", default=None,
+                        help="Hugging Face Hub id, local checkpoint path, or 'random' (default: the model's "
+                             "published weights, as in `saf3r run`)")
+    parser.add_argument("--seed", type=int, default=None,
+                        help="seed of random-init weights (default: 0); the same command chooses the same heads")
+    parser.add_argument("--calib", nargs="+", required=True, metavar="DIR",
+                        help="calibration directories: image folders, ETH3D scenes or an ETH3D root")
+    parser.add_argument("--sparsity", type=float, default=0.85, help="target sparsity (default: 0.85)")
+    parser.add_argument("--budget", choices=["flops", "time"], default="flops",
+                        help="what no head may exceed the uniform-stride baseline in: FLOPs, or run time estimated "
+                             "from the device's measured latency table (measured and cached on first use if saf3r "
+                             "ships none for the device) (default: flops)")
+    parser.add_argument("--latency-table", metavar="FILE", default=None,
+                        help="latency table to use instead of the device's (JSON from benchmarks/latency_table.py)")
+    parser.add_argument("--frames", type=int, default=128,
+                        help="at most this many frames per scene, sampled uniformly (default: 128)")
+    parser.add_argument("--resolution", type=int, default=None,
+                        help="input size for the model's preprocessing (default: the model's own)")
+    parser.add_argument("--out", required=True, help="output profile (YAML; created with its parent folders)")
+    parser.add_argument("--overwrite", action="store_true", help="replace an existing --out file (never one of the inputs)")
+    parser.add_argument("--device", default=None, help="torch device (default: cuda if available, else cpu)")
+    parser.add_argument("--dtype", choices=["auto", *DTYPES], default="auto",
+                        help="autocast dtype of the forward (default: bf16 on CUDA, fp32 on CPU)")
+    parser.add_argument("--backend", choices=["auto", "reference", "fast"], default="auto",
+                        help="kernel backend for the candidates (default: auto)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def run(args) -> int:
+    import torch
+
+    from saf3r_adapters.running import inference as I
+    from saf3r_adapters.profiling.calibration import load_calibration
+    from saf3r_adapters.core.errors import Saf3rError
+    from saf3r_adapters.profiling.latency import LatencyTable
+    from saf3r_adapters.running.outputs import output_file
+    from saf3r_adapters.profiling.profiler import profile_model
+    from saf3r_adapters.core.registry import get_registry
+
+    from saf3r_adapters.cli.commands.run import announce_weights, seed_of
+
+    if args.frames < 1:
+        raise Saf3rError(f"--frames must be >= 1, got {args.frames}")
+    with output_file(args.out, args.overwrite, inputs=args.calib) as temp:
+        device = torch.device(args.device or ("cuda" if torch.cuda.is_available() else "cpu"))
+        dtype_name = args.dtype if args.dtype != "auto" else ("bf16" if device.type == "cuda" else "fp32")
+        autocast = None if dtype_name == "fp32" else getattr(torch, DTYPES[dtype_name])
+        get_registry().adapter_for_model_name(args.model)  # an unknown model fails first
+        seed = seed_of(args)
+        adapter, model, weights = I.load_model(args.model, args.weights, device, seed)
+        announce_weights(args, weights, seed)
+        scenes = load_calibration(adapter, model, args.calib, args.frames, args.resolution)
+        latency = LatencyTable.load(args.latency_table) if args.latency_table else None
+        profile = profile_model(model, scenes, sparsity=args.sparsity, adapter=adapter, progress=not args.no_progress,
+                                backend=args.backend, autocast_dtype=autocast, description=scenes.description,
+                                budget=args.budget, latency=latency)
+        profile.provenance.update(weights=weights, pretrained=weights != "random", seed=seed, device=str(device),
+                                  dtype=dtype_name, command="saf3r profile")
+        profile.save(temp)
+    path = args.out
+    search = profile.search
+    cost = search["cost"]
+    time_cost = (f", estimated time {cost['time']['profile']:.3f} of dense (baseline {cost['time']['baseline']:.3f})"
+                 if cost["time"] else ", no time estimate (no latency table for this device)")
+    print(f"wrote {path}: {profile.model}, {profile.num_layers} global layers x {profile.num_heads} heads, "
+          f"sparsity {search['sparsity']:.3f} (target {search['sparsity_target']}) on "
+          f"{search['layout']['num_frames']} frames, {args.budget} budget: FLOPs {cost['flops']['profile']:.3f} of "
+          f"dense (baseline {cost['flops']['baseline']:.3f}){time_cost}; weights: {I.describe_weights(weights, seed)}")
+    return 0

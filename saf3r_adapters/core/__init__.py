@@ -1,0 +1,1 @@
+"""The plugin core: adapter base, hookspecs, registry, patching, profile format and sources."""

@@ -1,0 +1,207 @@
+"""What an adapter tells saf3r about one F3R model: the :class:`Adapter` base class and the records it returns."""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, Callable, Literal, Sequence
+
+import torch
+from torch import nn
+
+from saf3r_kernels import TokenLayout
+
+from saf3r_adapters.core.errors import Saf3rError
+
+if TYPE_CHECKING:
+    from saf3r_adapters.running.parallel import FramePlan
+    from saf3r_adapters.kit.prediction import Prediction
+
+Attend = Callable[[torch.Tensor, torch.Tensor, torch.Tensor], torch.Tensor]
+"""``attend(q, k, v) -> out`` on ``[B, H, N, D]``: what replaces the SDPA call of a patched attention module."""
+
+
+@dataclass(frozen=True)
+class AttnSite:
+    """One global-attention module.
+
+    ``layer`` counts global layers only (0..L-1), which is how profiles index them; ``path`` is the module's
+    name in ``model.named_modules()``.
+    """
+
+    layer: int
+    path: str
+    module: nn.Module = field(repr=False, compare=False)
+    num_heads: int
+    head_dim: int
+
+
+@dataclass(frozen=True)
+class DinoTap:
+    """Where DINO patch features can be read: a forward hook on ``module``; ``select(output, layout)`` returns
+    ``[B, S, P, C]`` patch features in global-block frame order."""
+
+    module: nn.Module
+    select: Callable[[Any, TokenLayout], torch.Tensor]
+
+
+@dataclass(frozen=True)
+class Anchor:
+    """How the model picks its anchor (reference) frame.
+
+    - ``"static"``: always input frame ``frame``.
+    - ``"per_input"``: chosen per input and moved to sequence position 0 before the global blocks;
+      ``capture`` is ``(module, read)``: a forward hook on ``module`` calls ``read(args, kwargs, output)``,
+      which returns the chosen input-frame index ``[B]`` (recorded on the patch handle as ``last_anchor``).
+    - ``"none"``: the model has no anchor; anchor-based kernels use sequence frame 0, as the original SAF3R does.
+    """
+
+    kind: Literal["static", "per_input", "none"]
+    frame: int = 0
+    capture: tuple[nn.Module, Callable[..., torch.Tensor]] | None = field(default=None, compare=False)
+
+
+class Adapter:
+    """Base class of a model adapter. Subclasses set the class attributes and implement the methods marked
+    *required*; the others have defaults that fit DINOv2-style attention modules."""
+
+    name: str = ""
+    """Unique adapter name; by convention the entry-point name."""
+    model_names: tuple[str, ...] = ()
+    """Names accepted by ``saf3r run --model`` / ``saf3r profile --model`` (e.g. ``da3-small``)."""
+    requires: tuple[str, ...] = ()
+    """Import names of the upstream packages the model needs (checked by ``saf3r doctor``)."""
+    install_hint: str = ""
+    """The command that installs the upstream package."""
+    upstream_on_pypi: bool = True
+    """False where the upstream package exists only on GitHub (VGGT, π³, MapAnything): the install advice says so."""
+    hub_ids: dict[str, str] = {}
+    """Hugging Face Hub id of the published weights per model name (the default of ``saf3r run --weights``)."""
+    reference_image_hw: dict[str, tuple[int, int]] = {}
+    """Per model name, the image ``(H, W)`` the model's own preprocessing makes of a 640×480 photo: the input that
+    built-in profiles, ``saf3r inspect`` and the benchmarks state sparsity and speed at."""
+
+    # ---- identification -------------------------------------------------------------------------------------
+    def matches(self, model: nn.Module) -> bool:
+        """*Required.* True if ``model`` is an instance this adapter handles. Must not import the upstream package
+        unless it is already imported."""
+        raise NotImplementedError
+
+    def model_identity(self, model: nn.Module) -> str:
+        """A name for the architecture of ``model`` (recorded in profiles), e.g. ``da3-small``."""
+        return self.name
+
+    # ---- the four things the core needs -----------------------------------------------------------------------
+    def global_sites(self, model: nn.Module) -> list[AttnSite]:
+        """*Required.* The global-attention modules, ordered by ``layer``."""
+        raise NotImplementedError
+
+    def layout_module(self, model: nn.Module) -> nn.Module:
+        """The module whose inputs determine the token layout (a forward pre-hook is put on it)."""
+        return model
+
+    def token_layout(self, model: nn.Module, args: tuple, kwargs: dict) -> TokenLayout:
+        """*Required.* The token layout of one input, from the arguments of ``layout_module(model)``. Raises
+        :class:`Saf3rError` for a frame count or resolution the model cannot take."""
+        raise NotImplementedError
+
+    def dino_tap(self, model: nn.Module) -> DinoTap | None:
+        """Where DINO patch features are read, or None if the model has none."""
+        return None
+
+    def anchor(self, model: nn.Module) -> Anchor:
+        """How the anchor frame is chosen."""
+        return Anchor("none")
+
+    def attention_forward(self, site: AttnSite, attend: Attend) -> Callable:
+        """A replacement ``forward`` for ``site.module`` that keeps the module's own qkv projection, q/k norms,
+        RoPE and output projection and calls ``attend`` where the module calls SDPA. The default fits
+        DINOv2-style modules with ``forward(x, pos=None, ...)``."""
+        from saf3r_adapters.kit.attention import dinov2_attention_forward
+
+        return dinov2_attention_forward(site.module, attend)
+
+    def frame_parallel(self, model: nn.Module) -> "FramePlan":
+        """How ``model`` runs on a shard of its frames under head parallelism
+        (:class:`~saf3r_adapters.running.parallel.FramePlan`: input split, output gather, and hooks for what is not
+        frame-local). Adapters without one cannot be patched with ``parallel=``."""
+        raise Saf3rError(f"adapter {self.name!r} does not support head parallelism (no frame_parallel plan)")
+
+    def reference_layout(self, model_name: str, num_frames: int = 128) -> TokenLayout:
+        """The token layout of ``num_frames`` images of ``reference_image_hw[model_name]`` (the architecture is
+        built on the meta device, so no weights or memory are needed; the upstream package is)."""
+        if model_name not in self.reference_image_hw:
+            raise Saf3rError(f"{self.name}: no reference input size for {model_name!r}")
+        model = self.build(model_name, "random", device="meta")
+        args, kwargs = self.example_inputs(model, 1, self.reference_image_hw[model_name])
+        images = torch.empty(args[0].shape[0], num_frames, *args[0].shape[2:], device="meta")
+        return self.token_layout(model, (images,) + tuple(args[1:]), kwargs)
+
+    def builtin_profiles(self) -> dict[str, str]:
+        """Profiles shipped with the adapter, ``{name: path to a saf3r YAML}``, loadable by name: by default the
+        ``profiles/*.yaml`` files beside the adapter's module, named by file stem."""
+        import sys
+        from pathlib import Path
+
+        module_file = getattr(sys.modules.get(type(self).__module__), "__file__", None)
+        if module_file is None:
+            return {}
+        return {path.stem: str(path) for path in sorted((Path(module_file).parent / "profiles").glob("*.yaml"))}
+
+    # ---- building models ----------------------------------------------------------------------------------------
+    def build(self, model_name: str, weights: str, device: str | torch.device = "cpu") -> nn.Module:
+        """Build ``model_name`` with ``weights``: a Hugging Face Hub id, a local checkpoint path, or ``"random"``.
+        Offline or missing weights raise :class:`Saf3rError` with one clear message."""
+        raise Saf3rError(f"adapter {self.name!r} cannot build models")
+
+    def tiny(self) -> nn.Module:
+        """A small random-init model of the real upstream classes (same module paths), for tests."""
+        raise Saf3rError(f"adapter {self.name!r} has no tiny model")
+
+    def example_inputs(self, model: nn.Module, num_frames: int, image_hw: tuple[int, int],
+                       batch: int = 1) -> tuple[tuple, dict]:
+        """``(args, kwargs)`` for ``model(*args, **kwargs)`` with random images ``[B, S, 3, H, W]``."""
+        images = torch.rand(batch, num_frames, 3, *image_hw)
+        return (images,), {}
+
+    # ---- running on image files (saf3r run / eval / demo) ---------------------------------------------------------
+    def preprocess(self, model: nn.Module, image_paths: Sequence[str | os.PathLike],
+                   resolution: int | None = None) -> tuple[tuple, dict]:
+        """``(args, kwargs)`` for ``model(*args, **kwargs)`` on one scene of image files (batch of one, CPU tensors),
+        with the model's official preprocessing (resize rule, multiples of the patch size, normalization).
+
+        Args:
+            model: the model the input is for (built by :meth:`build`).
+            image_paths: the frames, in order.
+            resolution: the model's processing-resolution setting (what it means is model-specific, e.g. the
+                longest side for DA3); None for the model's default.
+        Raises :class:`Saf3rError` naming the file for an unreadable image, and for images the model cannot take
+        together (e.g. sizes that still differ after the resize rule).
+        """
+        raise Saf3rError(f"adapter {self.name!r} cannot preprocess image files")
+
+    def predictions(self, model: nn.Module, outputs: Any, inputs: tuple[tuple, dict]) -> "Prediction":
+        """The :class:`~saf3r_adapters.kit.prediction.Prediction` (OpenCV cameras, numpy) of ``outputs``, the result of
+        ``model(*inputs[0], **inputs[1])`` for ``inputs`` from :meth:`preprocess`."""
+        raise Saf3rError(f"adapter {self.name!r} cannot convert model outputs to a prediction")
+
+    def require_upstream(self) -> None:
+        """Raise :class:`Saf3rError` naming the install command if an upstream package is missing."""
+        missing = self.missing_upstream()
+        if missing:
+            raise Saf3rError(f"{self.name}: upstream package(s) {', '.join(missing)} not installed; "
+                             f"{self.install_advice()}")
+
+    def missing_upstream(self) -> list[str]:
+        """The import names of :attr:`requires` that are not installed."""
+        import importlib.util
+
+        return [m for m in self.requires if importlib.util.find_spec(m) is None]
+
+    def install_advice(self) -> str:
+        """Where the upstream package comes from and the exact command (``saf3r doctor`` and errors print it)."""
+        where = "" if self.upstream_on_pypi else ("not on PyPI, only on GitHub (or pip install --no-deps a local "
+                                                  "clone); ")
+        return f"{where}install with: {self.install_hint}"
+
+    def __repr__(self):
+        return f"<{type(self).__name__} {self.name!r}>"

@@ -1,0 +1,188 @@
+"""Config-driven patching: replace the attention of a model instance's global-attention modules, reversibly."""
+from __future__ import annotations
+
+import weakref
+from typing import Any, Callable
+
+import torch
+from torch import nn
+
+from saf3r_kernels import DinoTopK, KernelContext, LayerPlan, TokenLayout, run_layer
+
+from saf3r_adapters.core.adapter import Adapter, Attend, AttnSite
+from saf3r_adapters.core.errors import Saf3rError
+from saf3r_adapters.core.loading import load_profile
+from saf3r_adapters.core.profile import Profile
+from saf3r_adapters.core.registry import get_registry
+
+_PATCHED: "weakref.WeakKeyDictionary[nn.Module, PatchHandle]" = weakref.WeakKeyDictionary()
+
+AttendFactory = Callable[[AttnSite, LayerPlan, Callable[[], KernelContext]], Attend]
+"""``factory(site, plan, context) -> attend``: builds the ``attend`` of one site; ``context()`` returns the current
+input's :class:`KernelContext` (layout, DINO features, index cache). The profiler uses it to score candidates."""
+
+
+class PatchHandle:
+    """A live patch. ``remove()`` (or leaving the ``with`` block) restores the model exactly.
+
+    Attributes:
+        last_layout: the :class:`TokenLayout` of the latest input.
+        last_anchor: ``[B]`` input-frame index of the anchor the model chose for the latest input (models whose
+            anchor is chosen per input), else None.
+    """
+
+    def __init__(self, model: nn.Module, adapter: Adapter, profile: Profile, backend: str,
+                 attend_factory: AttendFactory | None = None, lean_attention: bool = False):
+        self.model, self.adapter, self.profile, self.backend = model, adapter, profile, backend
+        self.lean_attention = lean_attention
+        self.sites = adapter.global_sites(model)
+        profile.check_model(adapter, self.sites, adapter.model_identity(model))
+        self.last_layout: TokenLayout | None = None
+        self.last_anchor: torch.Tensor | None = None
+        self._context: KernelContext | None = None
+        self._hooks: list[Any] = []
+        self._patched: list[nn.Module] = []
+        try:
+            self._install(attend_factory)
+        except BaseException:
+            self._undo()  # a failure part-way must not leave some sites patched
+            raise
+        _PATCHED[model] = self
+
+    def _install(self, attend_factory: AttendFactory | None) -> None:
+        # The per-input index (DINO Top-K) lives from the first layer that builds it to the last one that reads it;
+        # dropping it there keeps it out of the rest of the forward (the later layers and the heads).
+        index_layers = [site.layer for site in self.sites
+                        if any(spec.needs_dino_index for spec in self.profile.layers[site.layer])]
+        self._last_index_layer = max(index_layers, default=None)
+        for site in self.sites:
+            if "forward" in site.module.__dict__:
+                raise Saf3rError(f"{site.path}: its forward is already replaced on this instance (another patch?)")
+            plan = LayerPlan(self.profile.layers[site.layer])
+            attend = (self._attend_fn(plan, site) if attend_factory is None
+                      else attend_factory(site, plan, self._require_context))
+            site.module.forward = self.adapter.attention_forward(site, attend)
+            self._patched.append(site.module)
+        layout_module = self.adapter.layout_module(self.model)
+        self._hooks.append(layout_module.register_forward_pre_hook(self._begin_input, with_kwargs=True))
+        self._hooks.append(layout_module.register_forward_hook(self._end_input))
+        uses_dino = any(isinstance(s, DinoTopK) and s.source == "dino" for heads in self.profile.layers for s in heads)
+        # A custom attend factory may use DINO features whatever the profile says: capture them when there is a tap.
+        tap = self.adapter.dino_tap(self.model) if uses_dino or attend_factory is not None else None
+        if uses_dino and tap is None:
+            raise Saf3rError(f"profile uses dino_topk(source='dino') but adapter {self.adapter.name!r} has no DINO "
+                             "tap; use source='qk'")
+        if tap is not None:
+            self._hooks.append(tap.module.register_forward_hook(
+                lambda module, args, output: self._set_dino(tap.select(output, self._frames_layout()))))
+        anchor = self.adapter.anchor(self.model)
+        if anchor.kind == "per_input" and anchor.capture is not None:
+            module, read = anchor.capture
+            self._hooks.append(module.register_forward_hook(
+                lambda m, args, kwargs, output: self._set_anchor(read(args, kwargs, output)), with_kwargs=True))
+
+    # ---- per-input state --------------------------------------------------------------------------------------
+    def _begin_input(self, module, args, kwargs):
+        self.last_layout = self.adapter.token_layout(self.model, args, kwargs)
+        self.last_anchor = None
+        self._context = KernelContext(self.last_layout)
+
+    def _end_input(self, module, args, output):
+        self._context = None  # frees the per-input indices
+
+    def _require_context(self) -> KernelContext:
+        if self._context is None:
+            raise Saf3rError(f"a patched global-attention layer ran outside a forward of "
+                             f"{type(self.adapter.layout_module(self.model)).__name__}, so saf3r does not know the "
+                             "token layout; call the patched model itself")
+        return self._context
+
+    def _frames_layout(self) -> TokenLayout:
+        """The layout of the frames this process runs (all of them here; a shard under head parallelism)."""
+        return self._require_context().layout
+
+    def _set_dino(self, features: torch.Tensor) -> None:
+        self._require_context().dino_features = features
+
+    def _set_anchor(self, index: torch.Tensor | None) -> None:
+        self.last_anchor = index
+
+    def _attend_fn(self, plan: LayerPlan, site):
+        reads_index = any(spec.needs_dino_index for spec in plan.specs)
+        last_index_layer = site.layer == self._last_index_layer
+
+        def attend(q, k, v, heads: slice = slice(None)):
+            context = self._require_context()
+            try:
+                out = run_layer(plan, q, k, v, context, self.backend, heads=heads)
+            except ValueError as exc:
+                raise Saf3rError(f"{site.path} (global layer {site.layer}): {exc}") from None
+            if reads_index and heads.stop in (None, plan.num_heads):  # the layer's last head chunk has run
+                context.release() if last_index_layer else context.park()
+            return out
+
+        # The layers that read the per-input index hold more than the dense layer would: they prepare and attend
+        # their heads in chunks to make room for it (saf3r_adapters.kit.attention); with lean_attention every layer does.
+        attend.takes_head_chunks = reads_index or self.lean_attention
+        return attend
+
+    # ---- removal ----------------------------------------------------------------------------------------------
+    @property
+    def active(self) -> bool:
+        return _PATCHED.get(self.model) is self
+
+    def remove(self) -> None:
+        """Restore the model exactly (original forwards, no hooks). Calling it twice is harmless."""
+        if self.active:
+            del _PATCHED[self.model]
+        self._undo()
+
+    def _undo(self):
+        for module in self._patched:
+            module.__dict__.pop("forward", None)
+        self._patched.clear()
+        for hook in self._hooks:
+            hook.remove()
+        self._hooks.clear()
+        self._context = None
+
+    def __enter__(self) -> "PatchHandle":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.remove()
+
+    def __repr__(self):
+        state = "active" if self.active else "removed"
+        return f"<PatchHandle {self.adapter.name} {self.profile.model}: {len(self.sites)} global layers, {state}>"
+
+
+def patch(model: nn.Module, profile: Any, *, adapter: Adapter | str | None = None,
+          backend: str = "auto", parallel: "HeadParallel | None" = None,
+          lean_attention: bool = False) -> PatchHandle:
+    """Patch the global attention of ``model`` (this instance only) with ``profile``.
+
+    Args:
+        model: an upstream F3R model instance handled by an installed adapter.
+        profile: a :class:`Profile` or anything :func:`load_profile` takes.
+        adapter: the adapter (or its name) to use instead of resolving it from the model.
+        backend: ``"auto"`` (fast kernels on CUDA where available, else the PyTorch reference), ``"reference"``,
+            or ``"fast"`` (CUDA only; error where a kind has no fast kernel).
+        parallel: a :class:`~saf3r_adapters.running.parallel.HeadParallel` to run the global attention head-parallel over
+            its process group (every rank calls the model with the same full input; see :mod:`.parallel`).
+        lean_attention: prepare q/k and attend a chunk of heads at a time in every global layer, not only in those
+            that hold the per-input DINO index: the lowest peak memory (at or below the unpatched model's in every
+            measured case, BENCHMARKS.md), for some speed (VGGT at 500 frames on an H200: 21.0 s against 18.2 s,
+            measured with an earlier build whose index kernel was 1.4 s slower).
+    Returns:
+        A :class:`PatchHandle`; ``handle.remove()`` or ``with patch(...):`` restores the model.
+    """
+    if model in _PATCHED:
+        raise Saf3rError("this model instance is already patched; remove() the existing patch first")
+    registry = get_registry()
+    if isinstance(adapter, str):
+        adapter = registry.adapter(adapter)
+    adapter = adapter or registry.resolve(model)
+    if parallel is not None:
+        return parallel.patch_handle(model, adapter, load_profile(profile, model), backend)
+    return PatchHandle(model, adapter, load_profile(profile, model), backend, lean_attention=lean_attention)

@@ -1,0 +1,1 @@
+"""Evaluation: benchmark datasets, metrics, the demo scene."""

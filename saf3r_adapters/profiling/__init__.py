@@ -1,0 +1,1 @@
+"""Offline head profiling: the search, calibration inputs, planted scenes, latency tables."""

@@ -1,0 +1,1 @@
+"""Running a model: one run (inference), exports, reports, output folders, head parallelism."""
