@@ -754,4 +754,5 @@ def _progress(total: int | None, enabled: bool):
         from tqdm.auto import tqdm
     except ImportError:
         return _Progress(total)
-    return tqdm(total=total, unit="layer", file=sys.stderr, dynamic_ncols=True)
+    # Labelled from the start: the bar appears before the first scene's description is set.
+    return tqdm(total=total, unit="layer", desc="profiling", file=sys.stderr, dynamic_ncols=True)
