@@ -13,7 +13,6 @@ PIP=".venv/bin/python -m pip"
 $PIP install -q --upgrade pip
 $PIP install -q "torch==2.13.0"          # CPU build (the device machines bring their own CUDA torch)
 $PIP install -q -e ".[dev]"
-$PIP install -q --no-deps "depth-anything-3==0.1.1"
 # MapAnything's multi-view transformer lives in uniception (on PyPI); --no-deps keeps torchvision, torchaudio,
 # rerun-sdk, timm etc. out: the transformer needs only jaxtyping.
 $PIP install -q --no-deps "uniception==0.1.7" jaxtyping wadler-lindig
@@ -33,3 +32,6 @@ if [[ -n "${SAF3R_UPSTREAM:-}" ]]; then
         fi
     done
 fi
+# Last: pip checks the installed set after each install, and depth-anything-3 (--no-deps) would make every later one
+# print a page of "requires ... which is not installed".
+$PIP install -q --no-deps "depth-anything-3==0.1.1"
