@@ -39,10 +39,7 @@ def child(args) -> dict:
     adapter = saf3r.get_registry().adapter_for_model_name(args.model)
     torch.manual_seed(0)
     model = adapter.build(args.model, "random", device=device).eval()
-    if adapter.name == "vggt":
-        from saf3r_vggt.lean import lean
-
-        lean(model, dtype=torch.bfloat16)
+    adapter.lean_path(model, torch.bfloat16)  # where the model has one, as the e2e benchmark runs it
     profile = resolve_profile(args.profile.format(model=args.model), model, adapter)
     with torch.device(device):
         inputs, kwargs = adapter.example_inputs(model, args.child_frames, adapter.reference_image_hw[args.model])

@@ -1,43 +1,8 @@
 """Multi-GPU benchmark: random-init VGGT-1B (``--model``: others), head-parallel global attention
 (saf3r_adapters.parallel) over N GPUs.
 
-Launched by torchrun, one process per GPU (NCCL; ``NCCL_NVLS_ENABLE=0`` is set by saf3r before NCCL starts)::
-
-    torchrun --standalone --nproc-per-node 2 benchmarks/dist_bench.py --out $OUT/dist_2.json \\
-        --frames 500 1000 --upstream-path .upstream
-    torchrun --standalone --nproc-per-node 4 benchmarks/dist_bench.py --out $OUT/dist_4.json \\
-        --frames 500 2000 --upstream-path .upstream
-    torchrun --standalone --nproc-per-node 8 benchmarks/dist_bench.py --out $OUT/dist_8.json \\
-        --frames 500 4000 --upstream-path .upstream
-
-Default frame count: 500 per GPU (1000 on 2, 2000 on 4, 4000 on 8); ``--frames`` takes others (S=500 is where one
-GPU fits, for the scaling efficiency). At each S, after one
-warm-up forward of every configuration at ``--warmup-frames``:
-
-- ``saf3r``: the profile (``--profile``, default the original SAF3R VGGT profile), head-parallel over all ranks;
-- ``dense``: the all-dense profile through the same head-parallel path (each head's full SDPA on the full
-  sequence, Ulysses-style), the dense baseline of the same run;
-- ``dense-ring``: the all-dense profile with every global layer through torch's own context parallelism (its
-  ring attention on the frame shards, ``HeadParallel(dense="ring")``; S must divide over the ranks). Its
-  communication is inside torch's ring and not timed separately;
-- ``single-saf3r`` / ``single-dense`` (``--single-max-frames``, default 500): the same profile on rank 0 alone,
-  without parallelism, while the other ranks wait — the 1-GPU time at the same S for the scaling efficiency
-  ``T_1 / (N · T_N)``; recorded as ``oom`` where one GPU does not fit.
-
-Each parallel run does ``--repeats`` timed forwards (median) and then one more with ``time_collectives`` (every
-attention all-to-all synchronized and timed), which gives the all-to-all share ``comm_s / latency_s`` of that
-forward. Per rank: latency, peak memory (``max_memory_allocated``), all-to-all seconds, its FLOP share of the
-head assignment (LPT by ``spec.flops``), the FLOP sparsity of the profile on the whole sequence. VGGT runs on its
-lean path (bf16 kept layers) in every configuration.
-Outputs stay on their rank (``HeadParallel(outputs="shard")``): the gathered dense outputs of 4000 frames alone
-would take ~30 GB per GPU. Images are made on the host; each rank moves only its shard to its GPU.
-
-The JSON (``--out``, written by rank 0) is rewritten after every run, so a run cut short keeps what it measured.
-
-CPU smoke test (tiny random VGGT, gloo)::
-
-    torchrun --standalone --nproc-per-node 2 benchmarks/dist_bench.py --tiny --device cpu --frames 3 \\
-        --profile uniform:stride,stride=2 --out /tmp/dist.json
+Launched by torchrun, one process per GPU. Configurations, what each run records and usage: docs/design.md,
+"Multi-GPU benchmark".
 """
 from __future__ import annotations
 
@@ -235,7 +200,7 @@ def parse_args(argv=None):
     parser.add_argument("--device", default="cuda")
     parser.add_argument("--dtype", choices=["bf16", "fp32"], help="autocast dtype (default bf16 on CUDA, fp32 on CPU)")
     parser.add_argument("--lean-dtype", choices=["bf16", "fp32"], default="bf16",
-                        help="VGGT lean path: dtype of the kept layer outputs")
+                        help="lean path (VGGT's): dtype of the kept layer outputs")
     parser.add_argument("--tiny", action="store_true", help="the adapter's tiny random model (CPU tests)")
     parser.add_argument("--upstream-path", nargs="+", default=[], metavar="DIR",
                         help="folders put first on sys.path (upstream sources that are not installed)")
@@ -284,9 +249,8 @@ def main(argv=None) -> int:
                    "kernel_counts": dict(profiles["saf3r"].counts()), "warmup": [], "runs": []}
         log(f"dist_bench: {results['meta']['card']} x {world}, {results['meta']['precision']}, frames {frames}")
         warmup_frames = args.warmup_frames or 4 * world
-        from saf3r_vggt.lean import lean
-
-        with lean(model, dtype=args.lean_dtype) if adapter.name == "vggt" else nullcontext():
+        lean = adapter.lean_path(model, args.lean_dtype)  # None where the model has none
+        with lean if lean is not None else nullcontext():
             for s, warmup in [(warmup_frames, True), *((s, False) for s in frames)]:
                 for label in args.configs:
                     if (label.startswith("single-") and s > args.single_max_frames

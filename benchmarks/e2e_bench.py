@@ -1,46 +1,6 @@
 """End-to-end benchmark: random-init full-size VGGT-1B, π³ and DA3-Giant, dense vs saf3r, over the frame count.
 
-For each model and each frame count S (ascending), one timed forward (after one warm-up forward of every
-configuration at ``--warmup-frames``) of each configuration:
-
-- ``dense``: the upstream model as is (no saf3r patch). VGGT runs on the lean path
-  (:func:`saf3r_vggt.lean.lean`: only the layer outputs the heads read are kept, in ``--lean-dtype``) for this and
-  every sparse configuration, so dense and sparse share the non-global code path;
-- ``upstream`` (VGGT only, S ≤ ``--upstream-max-frames``): dense without the lean path, for the memory comparison;
-- ``saf3r``: patched with ``--profile`` (default: the original SAF3R seed profile of the model), ``--backend``;
-- ``stride-0.90`` etc.: uniform ``stride`` profiles, the smallest stride whose FLOP-model sparsity
-  (:meth:`Profile.sparsity` on this S's token layout) reaches each ``--sparsity`` target.
-
-``--configs`` picks a subset (e.g. ``--configs dense saf3r`` for the speedup at a few S). The token layout comes from
-a 1-frame forward before the warm-up.
-
-Weights fp32, forward under bf16 autocast on CUDA (how the upstream READMEs run VGGT, π³ and DA3); fp32 on CPU.
-Inputs: random images [1, S, 3, H, W] at VGGT 392×518, π³ 434×574, DA3-Giant 378×504 (H×W).
-Per run (CUDA events; host clock on CPU): latency; peak memory (``torch.cuda.max_memory_allocated``, weights
-included; ``memory_before_bytes`` is weights + inputs); time inside the global-attention modules (forward pre/post
-hooks on every site module, summed: q/k/v projections, norms, RoPE, attention, output projection), hence the
-global-attention share and the non-global time; time inside the DINO encoder, the frame blocks and the heads, and
-the rest (``other_s``); time building the per-input DINO Top-K index (the index function of the kernels that ran,
-wrapped for the run; part of the global-attention time); FLOP-model sparsity; speedup over ``dense`` at the same S.
-
-Guards: a configuration that runs out of memory at S is recorded as ``oom`` and skipped at larger S; ``dense`` is
-skipped above ``--dense-max-frames``; a run whose predicted time (global time ∝ S², the rest ∝ S, from the
-configuration's latest run) exceeds ``--run-timeout`` or the time left of ``--budget`` is skipped and recorded.
-The JSON (``--out``) is rewritten after every run, so a run cut short keeps what it measured; the PNG next to it
-(latency and peak memory vs frames, where the time goes at the largest S) after every model. ``--plot-only JSON``
-redraws it.
-
-Usage, from the repo root on the GPU machine (upstream sources not installed: ``--upstream-path``)::
-
-    python benchmarks/e2e_bench.py --out $OUT/e2e_vggt.json --models vggt --dense-max-frames 500 \\
-        --upstream-path .upstream
-    python benchmarks/e2e_bench.py --out $OUT/e2e_pi3.json --models pi3 --frames 100 300 500 1000 \\
-        --dense-max-frames 500 --sparsity 0.90 --upstream-path .upstream
-
-CPU smoke test (tiny random models of the same classes)::
-
-    python benchmarks/e2e_bench.py --out /tmp/e2e.json --device cpu --tiny --frames 2 3 \\
-        --profile uniform:stride,stride=2 --sparsity 0.2
+Configurations, what each run records, guards and usage: docs/design.md, "End-to-end benchmark".
 """
 from __future__ import annotations
 
@@ -66,27 +26,6 @@ QUICK_FRAMES = (100, 300)
 TINY_FRAMES = (2, 3)
 
 
-def _vggt_regions(model):
-    return {"dino_encoder": [model.aggregator.patch_embed], "frame_blocks": list(model.aggregator.frame_blocks),
-            "heads": [model.camera_head, model.depth_head, model.point_head]}
-
-
-def _pi3_regions(model):
-    return {"dino_encoder": [model.encoder], "frame_blocks": list(model.decoder[0::2]),  # Pi3.decode: even = frame
-            "heads": [model.point_decoder, model.conf_decoder, model.camera_decoder, model.point_head,
-                      model.conf_head, model.camera_head]}
-
-
-def _da3_regions(model):
-    vit = model.backbone.pretrained  # blocks before alt_start: plain DINOv2; then even = frame, odd = global
-    return {"dino_encoder": [vit.patch_embed, *vit.blocks[:vit.alt_start]],
-            "frame_blocks": [b for i, b in enumerate(vit.blocks) if i >= vit.alt_start and i % 2 == 0],
-            "heads": [model.head, model.cam_dec]}
-
-
-REGIONS = {"vggt": _vggt_regions, "pi3": _pi3_regions, "da3": _da3_regions}
-"""Modules timed apart besides the global-attention modules, per adapter (absent heads, None, are left out). What
-no region covers (``other_s``): the global blocks' norms and MLPs, token preparation, output assembly."""
 CONFIGS = ("dense", "upstream", "saf3r", "stride")
 INDEX_FUNCTIONS = (("saf3r_kernels.triton_dino", "per_frame_topk"), ("saf3r_kernels.indices", "dino_topk_keys"))
 """The per-input DINO Top-K index builders of the fast and the reference kernels."""
@@ -192,13 +131,18 @@ class Config:
 
 
 class LeanPath:
-    """VGGT's lean path on ``model``, switched per configuration (``upstream`` runs without it)."""
+    """The model's lean path (:meth:`Adapter.lean_path`), switched per configuration (``upstream`` runs without
+    it)."""
 
-    def __init__(self, model: nn.Module, dtype: torch.dtype | None):
-        from saf3r_vggt.lean import lean
+    def __init__(self, adapter, model: nn.Module, dtype: torch.dtype | None, handle):
+        self._apply = lambda: adapter.lean_path(model, dtype)
+        self.handle = handle
 
-        self._apply = lambda: lean(model, dtype=dtype)
-        self.handle = self._apply()
+    @classmethod
+    def of(cls, adapter, model: nn.Module, dtype: torch.dtype | None) -> "LeanPath | None":
+        """The lean path switched on, or None where the model has none."""
+        handle = adapter.lean_path(model, dtype)
+        return None if handle is None else cls(adapter, model, dtype, handle)
 
     def set(self, on: bool) -> None:
         if on and not self.handle.active:
@@ -208,11 +152,8 @@ class LeanPath:
 
 
 def region_modules(adapter, model: nn.Module) -> dict[str, list[nn.Module]]:
-    regions = {"global_attention": [site.module for site in adapter.global_sites(model)]}
-    if adapter.name in REGIONS:
-        for region, modules in REGIONS[adapter.name](model).items():
-            regions[region] = [m for m in modules if m is not None]
-    return regions
+    return {"global_attention": [site.module for site in adapter.global_sites(model)],
+            **adapter.timing_regions(model)}
 
 
 def stride_for(model, adapter, layout, target: float):
@@ -272,11 +213,6 @@ def measure(model, adapter, profile, frames: int, image_hw, args, timer: SpanTim
     record: dict = {"status": "ok"}
     seconds, totals = [], []
     with ExitStack() as stack:
-        if adapter.name == "vggt":  # what the aggregator hands the heads (fp32 upstream under autocast; lean.py)
-            def note_dtype(module, hook_args, output):
-                record.setdefault("aggregator_output_dtype", str(output[0][-1].dtype))
-
-            stack.callback(model.aggregator.register_forward_hook(note_dtype).remove)
         if profile is not None:
             stack.enter_context(saf3r.patch(model, profile, adapter=adapter, backend=args.backend))
         stack.enter_context(timer.time_functions("dino_index", index_functions()))
@@ -341,15 +277,9 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
     log(f"[{name}] built {entry['identity']} ({entry['parameters'] / 1e9:.3f} B parameters) in "
         f"{entry['build_s']:.1f} s; input {image_hw[0]}x{image_hw[1]}")
 
-    lean_path = None
-    if adapter.name == "vggt" and not args.no_lean:
-        from saf3r_vggt.lean import layer_output_bytes
-
-        lean_path = LeanPath(model, args.lean_dtype)
-        entry["lean"] = {"keep_layers": list(lean_path.handle.keep_layers), "depth": model.aggregator.depth,
-                         "dtype": "as produced" if args.lean_dtype is None else str(args.lean_dtype),
-                         "layer_output_bytes_fp32": {str(s): layer_output_bytes(model, s, image_hw, 4)
-                                                     for s in args.frames}}
+    lean_path = None if args.no_lean else LeanPath.of(adapter, model, args.lean_dtype)
+    if lean_path is not None:
+        entry["lean"] = lean_path.handle.describe(args.frames, image_hw)
     on_lean = lean_path is not None
     configs = []
     if "dense" in args.configs:
@@ -407,6 +337,7 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
                     record["lean"] = lean_path is not None and lean_path.handle.active
                     if record["lean"] and record["status"] == "ok":
                         record["lean_kept_bytes"] = lean_path.handle.last_kept_bytes
+                        record["lean_kept_dtype"] = str(lean_path.handle.last_kept_dtype)
                     if profile is not None:
                         record["sparsity"] = profile.sparsity(layout_at(layout, frames))
                     if record["status"] == "ok":
@@ -562,7 +493,7 @@ def parse_args(argv=None):
     parser.add_argument("--frames", nargs="+", type=int, help=f"frame counts (default {FULL_FRAMES}; "
                         f"--quick {QUICK_FRAMES}; --tiny {TINY_FRAMES})")
     parser.add_argument("--configs", nargs="+", default=list(CONFIGS), choices=CONFIGS,
-                        help="which configurations to run (default: all; upstream is VGGT's only)")
+                        help="which configurations to run (default: all; upstream only for models with a lean path)")
     parser.add_argument("--profile", default=".upstream/seed-profiles/{model}.json",
                         help="the saf3r configuration's profile: a path ({model} is replaced by the model name), "
                              "a built-in name or uniform:KIND,param=value (default: %(default)s)")
@@ -572,7 +503,7 @@ def parse_args(argv=None):
                         help="saf3r kernels (default: fast on CUDA, reference on CPU)")
     parser.add_argument("--dense-max-frames", type=int, default=300, help="largest S of the dense run")
     parser.add_argument("--upstream-max-frames", type=int, default=100,
-                        help="largest S of VGGT without the lean path (0: never)")
+                        help="largest S of a model with a lean path run without it (0: never)")
     parser.add_argument("--warmup-frames", type=int, help="S of the warm-up forwards (default: the smallest S)")
     parser.add_argument("--dense-warmup-frames", type=int,
                         help="S of the dense configuration's warm-up instead (dense compiles nothing per S: "
@@ -584,8 +515,8 @@ def parse_args(argv=None):
     parser.add_argument("--budget", type=float, default=540.0, help="skip runs predicted to end past this many "
                         "seconds from the start (the device's command limit minus margin)")
     parser.add_argument("--lean-dtype", choices=["bf16", "fp32"], default="bf16",
-                        help="VGGT lean path: storage dtype of the kept layer outputs")
-    parser.add_argument("--no-lean", action="store_true", help="VGGT without the lean path for every config")
+                        help="lean path: storage dtype of what it keeps (VGGT: the kept layer outputs)")
+    parser.add_argument("--no-lean", action="store_true", help="no lean path for any config")
     parser.add_argument("--quick", action="store_true", help=f"S {QUICK_FRAMES}, no stride sweep")
     parser.add_argument("--device", default="cuda")
     parser.add_argument("--dtype", choices=["bf16", "fp32"], help="autocast dtype (default bf16 on CUDA, fp32 "

@@ -14,6 +14,7 @@ from .hookspecs import hookimpl
 # plugins' entry-point modules, which need only `hookimpl`, start without it.
 _LAZY = {
     "Adapter": ".adapter", "Anchor": ".adapter", "AttnSite": ".adapter", "DinoTap": ".adapter",
+    "OriginalModel": ".adapter", "ResolutionSetting": ".adapter", "HubAdapter": ".hub_adapter",
     "HeadParallel": ".parallel",
     "builtin_profiles": ".loading", "load_profile": ".loading", "uniform_profile": ".loading",
     "PatchHandle": ".patching", "patch": ".patching", "Profile": ".profile", "profile_model": ".profiler",

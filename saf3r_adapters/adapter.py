@@ -60,9 +60,72 @@ class Anchor:
     capture: tuple[nn.Module, Callable[..., torch.Tensor]] | None = field(default=None, compare=False)
 
 
+@dataclass(frozen=True)
+class OriginalModel:
+    """The model an original SAF3R head-assignment JSON (``configs/sparse_attn/<model>/*.json`` of jndeng/SAF3R)
+    was searched on: what :func:`saf3r_adapters.load_profile` imports a JSON of ``num_layers`` layers as, when no
+    model is given.
+
+    Attributes:
+        model: the model name the imported profile records (e.g. ``da3-giant``).
+        num_layers: global-attention layers of that model (the JSON's layer keys are ``0..num_layers-1``).
+        num_heads: heads per global layer.
+    """
+
+    model: str
+    num_layers: int
+    num_heads: int
+
+
+@dataclass(frozen=True)
+class ResolutionSetting:
+    """What the ``resolution`` of :meth:`Adapter.preprocess` (``saf3r run/eval/profile --resolution``) means for an
+    adapter's models.
+
+    Attributes:
+        meaning: what the number is, e.g. ``"longest image side in pixels"``.
+        default: the value the model's own preprocessing uses.
+        keeping: ``keeping(height, width)``, the value under which an image of ``height × width`` pixels keeps
+            about its size (``saf3r demo`` runs its rendered scene at the size it renders); None where no value
+            does (a fixed set of sizes): the default applies.
+    """
+
+    meaning: str
+    default: int
+    keeping: Callable[[int, int], int] | None = field(default=None, compare=False, repr=False)
+
+    def describe(self) -> str:
+        """``meaning (default N)``: the line ``saf3r adapters`` and resolution errors print."""
+        return f"{self.meaning} (default {self.default})"
+
+    def for_image(self, height: int, width: int) -> int:
+        """The resolution that keeps an image of ``height × width`` at about its size, else the default."""
+        return self.default if self.keeping is None else self.keeping(height, width)
+
+
 class Adapter:
-    """Base class of a model adapter. Subclasses set the class attributes and implement the methods marked
-    *required*; the others have defaults that fit DINOv2-style attention modules."""
+    """Base class of a model adapter: everything saf3r knows about one family of F3R models. Subclasses set the
+    class attributes and implement the methods marked *required*; the others have defaults that fit DINOv2-style
+    attention modules. :class:`~saf3r_adapters.HubAdapter` adds building, preprocessing and output conversion for
+    models with published weights. Plugins register instances (``saf3r_register_adapters``).
+
+    The core's view of a model: images ``[B, S, 3, H, W]`` go in; the :meth:`layout_module`'s input tells the
+    :class:`~saf3r_kernels.TokenLayout` (``S`` frames of ``special + h·w`` tokens, optional global tokens); each
+    global-attention module (:meth:`global_sites`) sees ``x [B, N, C]`` and computes ``q, k, v [B, H, N, D]``,
+    which :meth:`attention_forward` hands to the profile's kernels.
+
+    Attributes:
+        name: unique adapter name, by convention the entry-point name (profiles record it).
+        model_names: names ``saf3r run/profile/demo --model`` accepts.
+        requires: import names of the upstream packages (``saf3r doctor`` checks them).
+        install_hint: the command that installs them.
+        upstream_on_pypi: False where the upstream exists only on GitHub.
+        hub_ids: ``{model name: Hugging Face Hub id}`` of the published weights.
+        reference_image_hw: ``{model name: (H, W)}`` of a 640×480 photo after the model's preprocessing.
+        resolution: what ``resolution`` means in :meth:`preprocess` (:class:`ResolutionSetting`), or None.
+        original_profile: the model the original SAF3R JSON profiles are for (:class:`OriginalModel`), or None.
+        demo_model: the model ``saf3r demo`` runs by default, or None.
+    """
 
     name: str = ""
     """Unique adapter name; by convention the entry-point name."""
@@ -79,6 +142,15 @@ class Adapter:
     reference_image_hw: dict[str, tuple[int, int]] = {}
     """Per model name, the image ``(H, W)`` the model's own preprocessing makes of a 640×480 photo: the input that
     built-in profiles, ``saf3r inspect`` and the benchmarks state sparsity and speed at."""
+    resolution: ResolutionSetting | None = None
+    """What ``resolution`` means in :meth:`preprocess`; None for adapters that do not preprocess image files."""
+    original_profile: OriginalModel | None = None
+    """The model the original SAF3R code profiled for this adapter, if any: an original JSON whose layer count
+    matches is imported for it (:mod:`saf3r_adapters.seed_import`)."""
+    demo_model: str | None = None
+    """The model ``saf3r demo`` runs without ``--model``, if this adapter offers one (a small model that runs on a
+    CPU in seconds, also with random weights); where several installed adapters offer one, the first by adapter
+    name."""
 
     # ---- identification -------------------------------------------------------------------------------------
     def matches(self, model: nn.Module) -> bool:
@@ -126,6 +198,25 @@ class Adapter:
         frame-local). Adapters without one cannot be patched with ``parallel=``."""
         raise Saf3rError(f"adapter {self.name!r} does not support head parallelism (no frame_parallel plan)")
 
+    # ---- benchmarking --------------------------------------------------------------------------------------------
+    def timing_regions(self, model: nn.Module) -> dict[str, list[nn.Module]]:
+        """Modules that ``benchmarks/e2e_bench.py`` times apart besides the global-attention modules, by region
+        name (``dino_encoder``, ``frame_blocks``, ``heads``): submodules of ``model``, none inside another region or
+        a global-attention module, absent ones left out. Default: none."""
+        return {}
+
+    def lean_path(self, model: nn.Module, dtype: torch.dtype | None = None) -> Any:
+        """Switch on the model's memory-lean inference path, if it has one (outputs unchanged, less memory held
+        between the trunk and the heads; the benchmarks run dense and sparse on it). Returns its handle, or None
+        where the model has none (the default).
+
+        The handle has ``active``, ``remove()`` (restores the model exactly; also on leaving ``with handle:``),
+        ``last_kept_bytes`` and
+        ``last_kept_dtype`` (of the latest forward) and ``describe(frame_counts, image_hw)`` (a JSON-ready dict for
+        the benchmark record). ``dtype``: the storage dtype of what is kept, None for the dtype it is produced in.
+        """
+        return None
+
     def reference_layout(self, model_name: str, num_frames: int = 128) -> TokenLayout:
         """The token layout of ``num_frames`` images of ``reference_image_hw[model_name]`` (the architecture is
         built on the meta device, so no weights or memory are needed; the upstream package is)."""
@@ -172,8 +263,8 @@ class Adapter:
         Args:
             model: the model the input is for (built by :meth:`build`).
             image_paths: the frames, in order.
-            resolution: the model's processing-resolution setting (what it means is model-specific, e.g. the
-                longest side for DA3); None for the model's default.
+            resolution: the model's processing-resolution setting (what it means is model-specific and stated by
+                :attr:`resolution`, e.g. the longest side for DA3); None for the model's default.
         Raises :class:`Saf3rError` naming the file for an unreadable image, and for images the model cannot take
         together (e.g. sizes that still differ after the resize rule).
         """

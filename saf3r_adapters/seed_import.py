@@ -21,7 +21,7 @@ original mode       saf3r kernel
 """
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelSpec, OwnFrame, QProbeTopK, Skip,
                            Stride)
@@ -29,8 +29,9 @@ from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, Kernel
 from .errors import Saf3rError
 from .profile import Profile, provenance
 
-# Models the original SAF3R code profiled: number of global layers -> (adapter, model, heads per layer).
-ORIGINAL_MODELS = {24: ("vggt", "vggt", 16), 18: ("pi3", "pi3", 16), 14: ("da3", "da3-giant", 24)}
+if TYPE_CHECKING:
+    from .adapter import OriginalModel
+
 _META_KEYS = {"mode", "head_ids", "is_base", "is_first_dino"}
 _MODE_KEYS = {
     "full": set(), "skip": set(), "all_to_first": set(), "global_to_frame": set(), "broadcast_first": set(),
@@ -48,16 +49,19 @@ def is_original_format(data: Any) -> bool:
 
 def import_original(data: dict, where: str, adapter: str | None = None, model: str | None = None,
                     num_layers: int | None = None, num_heads: int | None = None) -> Profile:
-    """Convert an original SAF3R JSON dict. The model is inferred from the layer count unless given."""
+    """Convert an original SAF3R JSON dict. Unless ``adapter`` is given, the model is the installed adapter whose
+    :attr:`~saf3r_adapters.Adapter.original_profile` has the JSON's layer count."""
     layer_ids = sorted(int(k) for k in data)
     if adapter is None:
         guess = num_layers or (layer_ids[-1] + 1)
-        if guess not in ORIGINAL_MODELS:
+        found = original_model_with(guess)
+        if found is None:
             raise Saf3rError(f"{where}: cannot tell which model this original SAF3R profile is for "
                              f"({guess} layers); pass the model (load_profile(path, model=...))")
-        adapter, model, heads_guess = ORIGINAL_MODELS[guess]
+        adapter, original = found
+        model = original.model
         num_layers = num_layers or guess
-        num_heads = num_heads or heads_guess
+        num_heads = num_heads or original.num_heads
     if num_layers is None or num_heads is None:
         raise Saf3rError(f"{where}: importing needs the model's layer and head counts")
     if layer_ids[-1] >= num_layers:
@@ -85,6 +89,17 @@ def import_original(data: dict, where: str, adapter: str | None = None, model: s
                 layers[layer][head] = _convert(mode, group, head, here)
     return Profile(adapter=adapter, model=model, num_heads=num_heads, layers=layers,
                    provenance=provenance("import of an original SAF3R profile", source=str(where)))
+
+
+def original_model_with(num_layers: int) -> "tuple[str, OriginalModel] | None":
+    """``(adapter name, original model)`` of the installed adapter whose original SAF3R profiles have
+    ``num_layers`` global layers, or None."""
+    from .registry import get_registry
+
+    for name, adapter in sorted(get_registry().adapters.items()):
+        if adapter.original_profile is not None and adapter.original_profile.num_layers == num_layers:
+            return name, adapter.original_profile
+    return None
 
 
 def _convert(mode: str, group: dict, head: int, where: str) -> KernelSpec:

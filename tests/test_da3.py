@@ -367,13 +367,13 @@ def test_build_from_local_weights(small, tiny, tmp_path):
     with pytest.raises(Saf3rError, match="holds da3-small weights, not da3-base"):
         ADAPTER.build("da3-base", str(folder))
     torch.save(tiny.state_dict(), tmp_path / "tiny.pt")
-    with pytest.raises(Saf3rError, match="do not fit"):
+    with pytest.raises(Saf3rError, match="does not fit"):
         ADAPTER.build("da3-small", str(tmp_path / "tiny.pt"))
     with pytest.raises(Saf3rError, match="no model.safetensors"):
         ADAPTER.build("da3-small", str(tmp_path))
     with pytest.raises(Saf3rError, match="not a file, a folder, a Hub id"):
         ADAPTER.build("da3-small", str(tmp_path / "missing" / "weights.pt"))
-    with pytest.raises(Saf3rError, match="unknown DA3 model"):
+    with pytest.raises(Saf3rError, match="da3 adapter: unknown model"):
         ADAPTER.build("da3-tiny", "random")
 
 

@@ -160,7 +160,8 @@ def test_bad_uses_are_clear_errors(model):
 
 
 def test_released_vggt_keeps_4_of_24_layers():
-    """The numbers of lean.py's docstring: VGGT-1B (architecture on the meta device) at S=1000, 518×392."""
+    """The numbers of docs/design.md ("VGGT's lean path"): VGGT-1B (architecture on the meta device) at S=1000,
+    518×392."""
     full = VGGTAdapter().build("vggt", "random", device="meta")
     assert head_layers(full) == {"camera_head": (23,), "depth_head": (4, 11, 17, 23),
                                  "point_head": (4, 11, 17, 23), "track_head": (4, 11, 17, 23)}
@@ -202,5 +203,5 @@ def test_e2e_bench_runs_tiny_models_on_cpu(tmp_path):
         assert "speedup_vs_dense" in runs[(2, "saf3r")] and "speedup_vs_dense" not in runs[(3, "saf3r")]
         assert runs[(2, "saf3r")]["lean"] == (name == "vggt")
     vggt_runs = {(r["frames"], r["config"]): r for r in results["models"]["vggt"]["runs"]}
-    assert vggt_runs[(2, "upstream")]["aggregator_output_dtype"] == "torch.float32"
-    assert vggt_runs[(2, "saf3r")]["aggregator_output_dtype"] == "torch.bfloat16"  # --lean-dtype bf16 default
+    assert "lean_kept_dtype" not in vggt_runs[(2, "upstream")]
+    assert vggt_runs[(2, "saf3r")]["lean_kept_dtype"] == "torch.bfloat16"  # --lean-dtype bf16 default

@@ -80,3 +80,59 @@ def test_hub_id_offline(monkeypatch, tmp_path):
     monkeypatch.setattr(constants, "HF_HUB_CACHE", str(tmp_path))
     with pytest.raises(Saf3rError, match="not in the local Hugging Face cache"):
         build_hub_model(Small, "org/small")
+
+
+class Tied(nn.Module):
+    """Two modules sharing one weight, as DA3's heads share tensors."""
+
+    def __init__(self):
+        super().__init__()
+        self.a = nn.Linear(4, 4, bias=False)
+        self.b = nn.Linear(4, 4, bias=False)
+        self.b.weight = self.a.weight
+
+
+def test_a_checkpoint_storing_tied_tensors_once_loads(tmp_path):
+    from safetensors.torch import save_model
+
+    from saf3r_adapters.weights import load_state_dict, read_state_dict
+
+    torch.manual_seed(0)
+    saved = Tied()
+    save_model(saved, str(tmp_path / "model.safetensors"))  # keeps one name of the tied pair
+    state = read_state_dict(str(tmp_path), "Tied")
+    assert len(state) == 1
+    model = Tied()
+    load_state_dict(model, state, "tied")
+    assert torch.equal(model.b.weight, saved.a.weight)
+    untied = nn.Sequential(nn.Linear(4, 4, bias=False), nn.Linear(4, 4, bias=False))
+    with pytest.raises(Saf3rError, match="1 missing key"):
+        load_state_dict(untied, {"0.weight": saved.a.weight}, "untied")
+
+
+def test_a_wrapper_prefix_is_stripped_and_left_out_modules_ignored():
+    from saf3r_adapters.weights import load_state_dict
+
+    torch.manual_seed(0)
+    trained = Small()
+    state = {f"model.{key}": value for key, value in trained.state_dict().items()}
+    state["model.gs_head.weight"] = torch.zeros(1)
+    model = Small()
+    load_state_dict(model, state, "wrapped", strip_prefix="model.", ignore_prefixes=("gs_head.",))
+    assert torch.equal(model.linear.weight, trained.linear.weight)
+    with pytest.raises(Saf3rError, match="1 unexpected key"):
+        load_state_dict(Small(), state, "wrapped", strip_prefix="model.")
+
+
+def test_folder_without_model_safetensors_and_a_config_check(tmp_path):
+    from saf3r_adapters.weights import read_state_dict
+
+    with pytest.raises(Saf3rError, match="no model.safetensors in this folder"):
+        read_state_dict(str(tmp_path), "Small")
+    Small(width=4).save_pretrained(tmp_path / "small")
+    assert (tmp_path / "small" / "config.json").is_file()
+    seen = []
+    read_state_dict(str(tmp_path / "small"), "Small", check_config=lambda path, where: seen.append((path, where)))
+    assert seen == [(str(tmp_path / "small" / "config.json"), str(tmp_path / "small"))]
+    with pytest.raises(Saf3rError, match="not a file, a folder, a Hub id"):
+        read_state_dict("not a hub id!", "Small")

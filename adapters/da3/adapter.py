@@ -21,9 +21,9 @@ Module paths (``net`` is the ``DepthAnything3Net``; ``DepthAnything3`` wraps it 
 """
 from __future__ import annotations
 
+import functools
 import json
 import os
-import re
 import sys
 import warnings
 import weakref
@@ -33,16 +33,16 @@ from typing import Callable
 import torch
 from torch import nn
 
-import saf3r_adapters
-from saf3r_adapters import Anchor, AttnSite, DinoTap, Saf3rError
+from saf3r_adapters import Anchor, AttnSite, DinoTap, HubAdapter, OriginalModel, Saf3rError
 from saf3r_adapters.imaging import IMAGENET_MEAN, IMAGENET_STD
 from saf3r_kernels import TokenLayout
+
+from .io import PATCH_SIZE, RESOLUTION
 
 # depth_anything_3 prints INFO lines on stdout, with a level its logger reads once, at import: keep stdout for
 # saf3r's own output unless the user sets DA3_LOG_LEVEL.
 os.environ.setdefault("DA3_LOG_LEVEL", "WARN")
 
-PATCH_SIZE = 14
 DEFAULT_REF_VIEW_STRATEGY = "saddle_balanced"  # DepthAnything3Net.forward's default
 
 # Released ViT configurations: (depth, dim, heads) -> size name, and the alt_start of the any-view models.
@@ -52,7 +52,6 @@ _ANYVIEW_ALT_START = {"small": 4, "base": 4, "large": 8, "giant": 13}
 MODEL_NAMES = ("da3-small", "da3-base", "da3-large", "da3-giant", "da3nested-giant-large")
 # Modules of the 3D-Gaussian branch: their code imports `evo`, which a --no-deps install lacks.
 _GS_MODULES = ("gs_head", "gs_adapter")
-_HUB_ID = re.compile(r"^[A-Za-z0-9][\w.-]*/[\w.-]+$")
 
 
 @dataclass(frozen=True)
@@ -65,9 +64,13 @@ class _ViewSelection:
     given)."""
 
 
-class DA3Adapter(saf3r_adapters.Adapter):
+class DA3Adapter(HubAdapter):
     name = "da3"
     model_names = MODEL_NAMES
+    resolution = RESOLUTION
+    # da3-giant: 40 ViT blocks, global from alt_start 13 on at odd indices: 14 global layers of 24 heads.
+    original_profile = OriginalModel("da3-giant", 14, 24)
+    demo_model = "da3-small"
     requires = ("depth_anything_3", "einops", "omegaconf", "addict")
     install_hint = 'pip install --no-deps depth-anything-3==0.1.1 && pip install einops omegaconf addict safetensors'
     hub_ids = {"da3-small": "depth-anything/DA3-SMALL", "da3-base": "depth-anything/DA3-BASE",
@@ -186,6 +189,13 @@ class DA3Adapter(saf3r_adapters.Adapter):
                              "the patch embedding, which no module outputs")
         return DA3FramePlan(model, vit, alt_start)
 
+    def timing_regions(self, model: nn.Module) -> dict[str, list[nn.Module]]:
+        net, _ = _anyview_net(model)
+        vit = net.backbone.pretrained  # blocks before alt_start: plain DINOv2; then even = frame, odd = global
+        return {"dino_encoder": [vit.patch_embed, *vit.blocks[:vit.alt_start]],
+                "frame_blocks": [b for i, b in enumerate(vit.blocks) if i >= vit.alt_start and i % 2 == 0],
+                "heads": [module for module in (net.head, net.cam_dec) if module is not None]}
+
     def attention_forward(self, site: AttnSite, attend) -> Callable:
         """DA3's ``Attention.forward(x, pos=None, attn_mask=None)`` is DINOv2-style (qkv, LayerNorm q/k norms,
         RoPE, SDPA, proj), so the default replacement fits; ``attn_mask`` (never set by DA3's own forward) has no
@@ -218,18 +228,20 @@ class DA3Adapter(saf3r_adapters.Adapter):
         Without the ``evo`` package the 3D-Gaussian branch (giant, nested) is left out, with a warning:
         ``infer_gs=True`` is then unavailable; depth, confidence and cameras are unaffected.
         """
+        from saf3r_adapters.weights import load_state_dict, read_state_dict
+
         self.require_upstream()
-        if model_name not in MODEL_NAMES:
-            raise Saf3rError(f"unknown DA3 model {model_name!r} (known: {', '.join(MODEL_NAMES)})")
+        self.check_model_name(model_name)
         device = torch.device(device)
         state = None
         if weights != "random":
             if device.type == "meta":
                 raise Saf3rError("the meta device holds no weights; build with weights='random' on meta")
-            state = _read_weights(model_name, weights)
+            state = read_state_dict(weights, "DA3", check_config=functools.partial(_check_config, model_name))
         net, dropped = _build_net(model_name, device)
         if state is not None:
-            _load_state(net, state, dropped, where=weights)
+            # keys may carry the "model." prefix of the DepthAnything3 wrapper the Hub checkpoints were saved from
+            load_state_dict(net, state, weights, strip_prefix="model.", ignore_prefixes=dropped)
         return net.eval()
 
     def tiny(self) -> nn.Module:
@@ -250,17 +262,6 @@ class DA3Adapter(saf3r_adapters.Adapter):
         head = DualDPT(dim_in=768, output_dim=2, features=16, out_channels=[8, 16, 32, 32])
         return DepthAnything3Net(backbone, head, cam_dec=CameraDec(dim_in=768),
                                  cam_enc=CameraEnc(dim_out=384, trunk_depth=1, num_heads=6)).eval()
-
-    def preprocess(self, model: nn.Module, image_paths, resolution: int | None = None) -> tuple[tuple, dict]:
-        """DA3's ``InputProcessor`` rule (``resolution`` = ``process_res``, default 504); see :mod:`.io`."""
-        from .io import preprocess
-
-        return preprocess(image_paths, resolution)
-
-    def predictions(self, model: nn.Module, outputs, inputs: tuple[tuple, dict]):
-        from .io import predictions
-
-        return predictions(model, outputs, inputs)
 
     def example_inputs(self, model: nn.Module, num_frames: int, image_hw: tuple[int, int],
                        batch: int = 1) -> tuple[tuple, dict]:
@@ -358,47 +359,6 @@ def _gaussian_branch_importable() -> bool:
     return True
 
 
-def _read_weights(model_name: str, weights: str) -> dict[str, torch.Tensor]:
-    """The state dict named by ``weights`` (a local file or folder, or a Hub id), on CPU."""
-    if os.path.isdir(weights):
-        config_path = os.path.join(weights, "config.json")
-        weights_path = os.path.join(weights, "model.safetensors")
-        if not os.path.isfile(weights_path):
-            raise Saf3rError(f"{weights}: no model.safetensors in this folder")
-        _check_config(model_name, config_path if os.path.isfile(config_path) else None, weights)
-    elif os.path.isfile(weights):
-        weights_path = weights
-    elif _HUB_ID.match(weights):
-        _check_config(model_name, _hub_file(weights, "config.json"), weights)
-        weights_path = _hub_file(weights, "model.safetensors")
-    else:
-        raise Saf3rError(f"DA3 weights {weights!r}: not a file, a folder, a Hub id (org/name) or 'random'")
-    try:
-        if weights_path.endswith(".safetensors"):
-            from safetensors.torch import load_file
-
-            return load_file(weights_path, device="cpu")
-        state = torch.load(weights_path, map_location="cpu", weights_only=True)
-    except ImportError:
-        raise Saf3rError("reading .safetensors weights needs the safetensors package: pip install safetensors") from None
-    except Exception as exc:  # a corrupt or foreign file: one message, not the loader's traceback
-        raise Saf3rError(f"{weights_path}: cannot read weights ({type(exc).__name__}: {exc})") from None
-    if not isinstance(state, dict) or not all(isinstance(v, torch.Tensor) for v in state.values()):
-        raise Saf3rError(f"{weights_path}: expected a state dict (parameter name -> tensor)")
-    return state
-
-
-def _hub_file(repo_id: str, filename: str) -> str:
-    from saf3r_adapters.loading import _hf_download
-
-    try:
-        return _hf_download(f"hf://{repo_id}/{filename}",
-                            offline_advice=f"run `hf download {repo_id}` (config.json and model.safetensors) where "
-                                           "there is network, or pass a local checkpoint path")
-    except Saf3rError as exc:
-        raise Saf3rError(f"DA3 weights {repo_id!r}: {exc}") from None
-
-
 def _check_config(model_name: str, config_path: str | None, where: str) -> None:
     """The Hub's ``config.json`` (``DepthAnything3(model_name=...)`` arguments) must name ``model_name``."""
     if config_path is None:
@@ -410,27 +370,3 @@ def _check_config(model_name: str, config_path: str | None, where: str) -> None:
         raise Saf3rError(f"{where}: unreadable config.json ({exc})") from None
     if saved is not None and saved != model_name:
         raise Saf3rError(f"{where} holds {saved} weights, not {model_name}; build it as {saved}")
-
-
-def _load_state(net: nn.Module, state: dict[str, torch.Tensor], dropped: tuple[str, ...], where: str) -> None:
-    if state and all(key.startswith("model.") for key in state):  # saved from the DepthAnything3 wrapper
-        state = {key[len("model."):]: value for key, value in state.items()}
-    state = {key: value for key, value in state.items() if not key.startswith(dropped)} if dropped else state
-    try:
-        result = net.load_state_dict(state, strict=False)
-    except RuntimeError as exc:  # shape mismatch: weights of another size
-        raise Saf3rError(f"{where}: weights do not fit this architecture: {str(exc).splitlines()[-1].strip()}") from None
-    # Files saved with safetensors' save_model (the Hub checkpoints) store tied tensors once, under one of their
-    # names; a missing name is fine when a tensor tied to it was loaded.
-    tied: dict[int, set[str]] = {}
-    for key, tensor in net.state_dict(keep_vars=True).items():
-        tied.setdefault(id(tensor), set()).add(key)
-    names_of = {key: names for names in tied.values() for key in names}
-    missing = [key for key in result.missing_keys if not (names_of[key] - {key}) & state.keys()]
-    if missing or result.unexpected_keys:
-        def some(keys):
-            return ", ".join(keys[:3]) + (f" (+{len(keys) - 3} more)" if len(keys) > 3 else "")
-
-        parts = [f"{len(keys)} {what}: {some(keys)}" for what, keys in
-                 (("missing", missing), ("unexpected", result.unexpected_keys)) if keys]
-        raise Saf3rError(f"{where}: weights do not fit this architecture ({'; '.join(parts)})")

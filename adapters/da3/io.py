@@ -26,13 +26,15 @@ from typing import Any, Sequence
 import torch
 
 from saf3r_adapters import Saf3rError
+from saf3r_adapters.adapter import ResolutionSetting
 from saf3r_adapters.imaging import (IMAGENET_MEAN, IMAGENET_STD, first_in_batch, load_rgb, normalize, to_tensor,
                                     to_uint8_rgb)
 from saf3r_adapters.prediction import Prediction, unproject_depth
 
-from .adapter import PATCH_SIZE
-
-DEFAULT_PROCESS_RES = 504
+PATCH_SIZE = 14
+RESOLUTION = ResolutionSetting("longest image side in pixels (DA3's process_res; sides then rounded to multiples "
+                               "of 14)", 504, keeping=lambda height, width: max(height, width))
+DEFAULT_PROCESS_RES = RESOLUTION.default
 
 
 def _bounded_size(width: int, height: int, process_res: int) -> tuple[int, int]:
@@ -75,7 +77,8 @@ def preprocess(image_paths: Sequence[str | os.PathLike],
     """
     process_res = DEFAULT_PROCESS_RES if process_res is None else int(process_res)
     if process_res < PATCH_SIZE:
-        raise Saf3rError(f"DA3 process resolution {process_res} is below the patch size {PATCH_SIZE}")
+        raise Saf3rError(f"DA3 process resolution {process_res} is below the patch size {PATCH_SIZE} "
+                         f"(resolution: {RESOLUTION.describe()})")
     if not image_paths:
         raise Saf3rError("no images to preprocess")
     frames, sizes = [], {}

@@ -33,9 +33,11 @@ from unittest import mock
 import torch
 from torch import nn
 
-from saf3r_adapters import Adapter, Anchor, AttnSite, DinoTap, Saf3rError
+from saf3r_adapters import Anchor, AttnSite, DinoTap, HubAdapter, Saf3rError
 from saf3r_adapters.adapter import Attend
 from saf3r_kernels import TokenLayout
+
+from .io import RESOLUTION
 
 UPSTREAM_COMMIT = "f7ebafb4d8349776705aaa686cf928988d1bd7f4"
 UNICEPTION_VERSION = "0.1.7"
@@ -59,10 +61,12 @@ _MAPANYTHING_MODULE = "mapanything.models.mapanything.model"
 _DINOV2_HUB_REPO = "facebookresearch/dinov2"
 
 
-class MapAnythingAdapter(Adapter):
+class MapAnythingAdapter(HubAdapter):
     name = "mapanything"
     model_names = tuple(HUB_IDS)
+    model_class = f"{_MAPANYTHING_MODULE}:MapAnything"
     hub_ids = HUB_IDS
+    resolution = RESOLUTION
     requires = ("mapanything", "uniception")
     install_hint = ('pip install --no-deps '
                     f'"mapanything @ git+https://github.com/facebookresearch/map-anything@{UPSTREAM_COMMIT}" '
@@ -130,6 +134,17 @@ class MapAnythingAdapter(Adapter):
     def attention_forward(self, site: AttnSite, attend: Attend) -> Callable:
         return uniception_attention_forward(site.module, attend)
 
+    def timing_regions(self, model: nn.Module) -> dict[str, list[nn.Module]]:
+        """The AAT's frame blocks (odd ``self_attention_blocks``) and, for a whole MapAnything, its DINOv2 encoder
+        and prediction heads."""
+        aat = transformer_of(model)
+        regions = {"frame_blocks": list(aat.self_attention_blocks[1::2])}
+        if aat is not model:
+            regions["dino_encoder"] = [model.encoder]
+            regions["heads"] = [module for name in ("dense_head", "pose_head", "scale_head")
+                                if (module := getattr(model, name, None)) is not None]
+        return regions
+
     def build(self, model_name: str, weights: str, device: str | torch.device = "cpu") -> nn.Module:
         """MapAnything with ``weights``: a Hub id (``facebook/map-anything``, ``-apache``, ``-v1``, ``-apache-v1``),
         a local ``save_pretrained`` folder, a state-dict file, or ``"random"``. For ``"random"`` and a state-dict
@@ -139,35 +154,29 @@ class MapAnythingAdapter(Adapter):
         pretrained weights, which the MapAnything checkpoint then overwrites; here it gets the same DINOv2 classes
         from the copy inside ``mapanything`` (``mapanything.models.external.dinov2``), without weights, so building
         works offline and the checkpoint is loaded strictly."""
-        if model_name not in HUB_IDS:
-            raise Saf3rError(f"mapanything adapter: unknown model {model_name!r} (known: {', '.join(HUB_IDS)})")
+        self.check_model_name(model_name)
         try:
-            self.require_upstream()
-            from mapanything.models.mapanything.model import MapAnything
+            self.upstream_class(model_name)
         except (Saf3rError, ImportError) as exc:
             # ImportError: mapanything installed without its dependencies (timm, torchvision, opencv, hydra-core).
             problem = exc if isinstance(exc, Saf3rError) else (
                 f"the mapanything package is installed but its full model does not import ({exc}); it needs the "
                 "upstream's own dependencies: pip install timm torchvision opencv-python-headless hydra-core")
             raise Saf3rError(f"cannot build {model_name!r} from {weights!r}: {problem}") from None
-        from saf3r_adapters.weights import build_hub_model
-
-        needs_config = weights == "random" or Path(weights).expanduser().is_file()
-        init_kwargs = released_config(HUB_IDS[model_name], MapAnything) if needs_config else {}
         with dinov2_hub_from(_vendored_dinov2):
-            return build_hub_model(MapAnything, weights, device, **init_kwargs)
+            return super().build(model_name, weights, device)
+
+    def init_kwargs(self, model_name: str, weights: str) -> dict:
+        """For ``"random"`` and a state-dict file, the architecture of ``model_name``'s Hub repo ``config.json``
+        (a Hub repo or ``save_pretrained`` folder brings its own)."""
+        if weights == "random" or Path(weights).expanduser().is_file():
+            return released_config(HUB_IDS[model_name], self.upstream_class(model_name))
+        return {}
 
     def preprocess(self, model: nn.Module, image_paths, resolution: int | None = None) -> tuple[tuple, dict]:
-        """``load_images``'s rule (``resolution`` = the resolution set, 518 or 504; default 518) for a whole
-        ``MapAnything``: ``((views,), {})``; see :mod:`.io`."""
-        from .io import preprocess
-
-        return preprocess(model, image_paths, resolution)
-
-    def predictions(self, model: nn.Module, outputs, inputs: tuple[tuple, dict]):
-        from .io import predictions
-
-        return predictions(model, outputs, inputs)
+        """``load_images``'s rule for a whole ``MapAnything`` (the views are normalized for its encoder):
+        ``((views,), {})``; see :mod:`.io`."""
+        return self.io().preprocess(model, image_paths, resolution)
 
     def tiny(self) -> nn.Module:
         """A random-init bare AAT (``MultiViewAlternatingAttentionTransformerIFR``, as in MapAnything), small enough

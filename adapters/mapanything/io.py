@@ -35,10 +35,10 @@ import numpy as np
 import torch
 
 from saf3r_adapters import Saf3rError
+from saf3r_adapters.adapter import ResolutionSetting
 from saf3r_adapters.imaging import load_rgb, normalize, to_tensor, to_uint8_rgb
 from saf3r_adapters.prediction import Prediction, invert_rigid
 
-DEFAULT_RESOLUTION_SET = 518
 RESOLUTION_MAPPINGS = {
     # mapanything/utils/image.py: aspect ratio W/H -> (width, height); every size a multiple of 14.
     518: {1.000: (518, 518), 1.321: (518, 392), 1.542: (518, 336), 1.762: (518, 294), 2.056: (518, 252),
@@ -46,6 +46,11 @@ RESOLUTION_MAPPINGS = {
     504: {1.000: (504, 504), 1.333: (504, 378), 1.565: (504, 322), 1.800: (504, 280), 2.118: (504, 238),
           3.273: (504, 154), 0.750: (378, 504), 0.639: (322, 504), 0.556: (280, 504), 0.472: (238, 504)},
 }
+RESOLUTION = ResolutionSetting(
+    f"resolution set ({' or '.join(map(str, RESOLUTION_MAPPINGS))}): the longest side of one fixed size per aspect "
+    "ratio", 518)
+"""No value keeps an arbitrary image size: the sets hold fixed sizes."""
+DEFAULT_RESOLUTION_SET = RESOLUTION.default
 
 
 def target_size(aspect_ratios: Sequence[float], resolution_set: int = DEFAULT_RESOLUTION_SET) -> tuple[int, int]:
@@ -91,7 +96,7 @@ def preprocess(model: torch.nn.Module, image_paths: Sequence[str | os.PathLike],
     resolution_set = DEFAULT_RESOLUTION_SET if resolution_set is None else int(resolution_set)
     if resolution_set not in RESOLUTION_MAPPINGS:
         raise Saf3rError(f"MapAnything resolution {resolution_set}: the resolution sets with sizes in multiples of 14 "
-                         f"are {', '.join(map(str, RESOLUTION_MAPPINGS))}")
+                         f"are {', '.join(map(str, RESOLUTION_MAPPINGS))} (resolution: {RESOLUTION.describe()})")
     if not image_paths:
         raise Saf3rError("no images to preprocess")
     images = [load_rgb(path, exif_transpose=True) for path in image_paths]

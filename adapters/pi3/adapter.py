@@ -15,11 +15,13 @@ from typing import Callable
 import torch
 from torch import nn
 
-from saf3r_adapters import Adapter, AttnSite, DinoTap, Saf3rError
+from saf3r_adapters import AttnSite, DinoTap, HubAdapter, OriginalModel, Saf3rError
 from saf3r_adapters.adapter import Attend
 from saf3r_adapters.attention import dinov2_attention_forward
 from saf3r_adapters.vit import dinov2_patch_tokens, images_layout
 from saf3r_kernels import TokenLayout
+
+from .io import RESOLUTION
 
 UPSTREAM_COMMIT = "9fa3ddb3f8d53041f8b2738df404f62223bbaa7b"
 HUB_ID = "yyfz233/Pi3"
@@ -27,9 +29,12 @@ RELEASED = {"num_layers": 18, "num_heads": 16, "embed_dim": 1024}
 """The released size (``decoder_size="large"``: 36 decoder blocks, 18 global)."""
 
 
-class Pi3Adapter(Adapter):
+class Pi3Adapter(HubAdapter):
     name = "pi3"
     model_names = ("pi3",)
+    model_class = "pi3.models.pi3:Pi3"
+    resolution = RESOLUTION
+    original_profile = OriginalModel("pi3", RELEASED["num_layers"], RELEASED["num_heads"])
     hub_ids = {"pi3": HUB_ID}
     reference_image_hw = {"pi3": (434, 574)}
     requires = ("pi3",)
@@ -86,29 +91,11 @@ class Pi3Adapter(Adapter):
         plan.images_arg = "imgs"  # Pi3.forward(imgs)
         return plan
 
-    def preprocess(self, model: nn.Module, image_paths, resolution: int | None = None) -> tuple[tuple, dict]:
-        """``load_images_as_tensor``'s rule (``resolution`` = ``PIXEL_LIMIT``, pixels per frame, default 255000);
-        see :mod:`.io`."""
-        from .io import preprocess
-
-        return preprocess(image_paths, resolution)
-
-    def predictions(self, model: nn.Module, outputs, inputs: tuple[tuple, dict]):
-        from .io import predictions
-
-        return predictions(model, outputs, inputs)
-
-    def build(self, model_name: str, weights: str, device: str | torch.device = "cpu") -> nn.Module:
-        """Pi3 with ``weights``: ``"yyfz233/Pi3"`` (Hub, via ``Pi3.from_pretrained``), a local ``save_pretrained``
-        folder or state-dict file (``model.safetensors``), or ``"random"``."""
-        if model_name not in self.model_names:
-            raise Saf3rError(f"pi3 adapter: unknown model {model_name!r} (known: {', '.join(self.model_names)})")
-        self.require_upstream()
-        from pi3.models.pi3 import Pi3
-
-        from saf3r_adapters.weights import build_hub_model
-
-        return build_hub_model(Pi3, weights, device)
+    def timing_regions(self, model: nn.Module) -> dict[str, list[nn.Module]]:
+        heads = [model.point_decoder, model.conf_decoder, model.camera_decoder, model.point_head, model.conf_head,
+                 model.camera_head]
+        return {"dino_encoder": [model.encoder], "frame_blocks": list(model.decoder[0::2]),  # even: frame-wise
+                "heads": [head for head in heads if head is not None]}
 
     def tiny(self) -> nn.Module:
         """A random-init Pi3 of the real classes, small enough for CPU tests: a 1-block DINOv2 encoder with 4

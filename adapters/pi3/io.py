@@ -31,11 +31,15 @@ from typing import Any, Sequence
 import torch
 
 from saf3r_adapters import Saf3rError
+from saf3r_adapters.adapter import ResolutionSetting
 from saf3r_adapters.imaging import first_in_batch, load_rgb, to_tensor, to_uint8_rgb
 from saf3r_adapters.prediction import Prediction, invert_rigid
 
 PATCH_SIZE = 14
-DEFAULT_PIXEL_LIMIT = 255_000
+RESOLUTION = ResolutionSetting(
+    "pixels per frame at most (π³'s PIXEL_LIMIT; the size follows the first image's aspect ratio, sides multiples "
+    "of 14)", 255_000, keeping=lambda height, width: height * width)
+DEFAULT_PIXEL_LIMIT = RESOLUTION.default
 
 
 def processed_size(width: int, height: int, pixel_limit: int = DEFAULT_PIXEL_LIMIT) -> tuple[int, int]:
@@ -65,7 +69,7 @@ def preprocess(image_paths: Sequence[str | os.PathLike],
     pixel_limit = DEFAULT_PIXEL_LIMIT if pixel_limit is None else int(pixel_limit)
     if pixel_limit < PATCH_SIZE * PATCH_SIZE:
         raise Saf3rError(f"π³ pixel limit (--resolution) {pixel_limit} is below one {PATCH_SIZE}x{PATCH_SIZE} patch; "
-                         f"π³'s default is {DEFAULT_PIXEL_LIMIT}")
+                         f"resolution: {RESOLUTION.describe()}")
     if not image_paths:
         raise Saf3rError("no images to preprocess")
     images = [load_rgb(path) for path in image_paths]

@@ -14,9 +14,11 @@ import sys
 import torch
 from torch import nn
 
-from saf3r_adapters import Adapter, Anchor, AttnSite, DinoTap, Saf3rError
+from saf3r_adapters import Anchor, AttnSite, DinoTap, HubAdapter, OriginalModel
 from saf3r_adapters.vit import dinov2_patch_tokens, images_layout
 from saf3r_kernels import TokenLayout
+
+from .io import RESOLUTION
 
 UPSTREAM_COMMIT = "44b3afbd1869d8bde4894dd8ea1e293112dd5eba"
 HUB_ID = "facebook/VGGT-1B"
@@ -24,11 +26,14 @@ RELEASED = {"num_layers": 24, "num_heads": 16, "embed_dim": 1024}
 """The one released size (VGGT-1B)."""
 
 
-class VGGTAdapter(Adapter):
+class VGGTAdapter(HubAdapter):
     name = "vggt"
     model_names = ("vggt",)
+    model_class = "vggt.models.vggt:VGGT"
     hub_ids = {"vggt": HUB_ID}
     reference_image_hw = {"vggt": (392, 518)}
+    resolution = RESOLUTION
+    original_profile = OriginalModel("vggt", RELEASED["num_layers"], RELEASED["num_heads"])
     requires = ("vggt",)
     install_hint = f'pip install --no-deps "vggt @ git+https://github.com/facebookresearch/vggt@{UPSTREAM_COMMIT}"'
     upstream_on_pypi = False
@@ -74,29 +79,17 @@ class VGGTAdapter(Adapter):
 
         return VGGTFramePlan()
 
-    def preprocess(self, model: nn.Module, image_paths, resolution: int | None = None) -> tuple[tuple, dict]:
-        """``load_and_preprocess_images(mode="crop")``'s rule (``resolution`` = the width, default 518); see
-        :mod:`.io`."""
-        from .io import preprocess
+    def timing_regions(self, model: nn.Module) -> dict[str, list[nn.Module]]:
+        agg = model.aggregator
+        heads = [model.camera_head, model.depth_head, model.point_head]
+        return {"dino_encoder": [agg.patch_embed], "frame_blocks": list(agg.frame_blocks),
+                "heads": [head for head in heads if head is not None]}
 
-        return preprocess(image_paths, resolution)
+    def lean_path(self, model: nn.Module, dtype: torch.dtype | None = None):
+        """:func:`saf3r_vggt.lean.lean`: the aggregator keeps only the layer outputs the heads read."""
+        from .lean import lean
 
-    def predictions(self, model: nn.Module, outputs, inputs: tuple[tuple, dict]):
-        from .io import predictions
-
-        return predictions(model, outputs, inputs)
-
-    def build(self, model_name: str, weights: str, device: str | torch.device = "cpu") -> nn.Module:
-        """VGGT-1B with ``weights``: ``"facebook/VGGT-1B"`` (Hub, via ``VGGT.from_pretrained``), a local
-        ``save_pretrained`` folder or state-dict file (``model.pt`` of the Hub repo), or ``"random"``."""
-        if model_name not in self.model_names:
-            raise Saf3rError(f"vggt adapter: unknown model {model_name!r} (known: {', '.join(self.model_names)})")
-        self.require_upstream()
-        from vggt.models.vggt import VGGT
-
-        from saf3r_adapters.weights import build_hub_model
-
-        return build_hub_model(VGGT, weights, device)
+        return lean(model, dtype=dtype)
 
     def tiny(self) -> nn.Module:
         """A random-init VGGT of the real classes, small enough for CPU tests: aggregator of 4 frame + 4 global

@@ -28,11 +28,15 @@ from typing import Any, Sequence
 import torch
 
 from saf3r_adapters import Saf3rError
+from saf3r_adapters.adapter import ResolutionSetting
 from saf3r_adapters.imaging import first_in_batch, load_rgb, to_tensor, to_uint8_rgb
 from saf3r_adapters.prediction import Prediction, unproject_depth
 
 PATCH_SIZE = 14
-DEFAULT_TARGET_SIZE = 518
+RESOLUTION = ResolutionSetting(
+    "width in pixels, a multiple of 14 (the height follows the aspect ratio, centre-cropped to at most the width)",
+    518, keeping=lambda height, width: max(PATCH_SIZE, round(width / PATCH_SIZE) * PATCH_SIZE))
+DEFAULT_TARGET_SIZE = RESOLUTION.default
 
 
 def processed_size(width: int, height: int, target: int = DEFAULT_TARGET_SIZE) -> tuple[int, int]:
@@ -53,7 +57,8 @@ def preprocess(image_paths: Sequence[str | os.PathLike],
 
     target = DEFAULT_TARGET_SIZE if target is None else int(target)
     if target < PATCH_SIZE or target % PATCH_SIZE:
-        raise Saf3rError(f"VGGT resolution {target} is not a positive multiple of the patch size {PATCH_SIZE}")
+        raise Saf3rError(f"VGGT resolution {target} is not a positive multiple of the patch size {PATCH_SIZE} "
+                         f"(resolution: {RESOLUTION.describe()})")
     if not image_paths:
         raise Saf3rError("no images to preprocess")
     frames = []

@@ -1,39 +1,6 @@
-"""A memory-lean inference path for VGGT: the aggregator keeps only the layer outputs its heads read.
-
-Upstream ``Aggregator.forward`` returns one ``[B, S, P, 2C]`` tensor per block pair (frame output ‖ global output),
-24 in VGGT-1B, and all of them stay alive until the heads have run. Under CUDA bf16 autocast they are fp32: the
-residual stream is fp32 (DINOv2's final LayerNorm and the aggregator's special tokens are fp32, and each block's
-``x + LayerScale(...)`` promotes the bf16 attention/MLP outputs through the fp32 ``gamma``). The heads read only a
-few of them: the camera head the last (``aggregated_tokens_list[-1]``), each DPT head its
-``intermediate_layer_idx`` ([4, 11, 17, 23] in VGGT-1B), the track head its feature extractor's (the same four).
-
-At 518×392 (P = 28·37 + 5 = 1041 tokens per frame, 2C = 2048) one layer output is S · 1041 · 2048 · 4 bytes in
-fp32, i.e. 8.53 GB (7.94 GiB) at S = 1000:
-
-==============================  ==================  =========================
-S = 1000, 518×392, VGGT-1B      kept layer outputs  bytes
-==============================  ==================  =========================
-upstream                        24, fp32            204.7 GB (190.6 GiB)
-``lean(model)``                 4, fp32             34.1 GB (31.8 GiB)
-``lean(model, dtype=bf16)``     4, bf16             17.1 GB (15.9 GiB)
-==============================  ==================  =========================
-
-(:func:`layer_output_bytes` computes these.) The heads already bound their own memory: ``VGGT.forward`` runs the DPT
-heads with their default ``frames_chunk_size=8`` (8 frames of features at a time) and the camera head on the
-``[B, S, 2C]`` camera tokens only, so nothing here changes them.
-
-How: :func:`lean` puts instance overrides of ``_process_frame_attention`` and ``_process_global_attention`` on the
-aggregator. They run the upstream methods (the same blocks, in the same order), then hand back, for a layer no head
-reads, an empty placeholder instead of the ``[B, S, P, C]`` view, which upstream ``forward``'s concatenation turns
-into an empty tensor (``torch.cat`` skips 1-D empty tensors); a thin ``forward`` override runs upstream ``forward``
-and replaces those entries by None. The result is a list of the same length with the same tensors at the kept
-layers, so outputs are bitwise those of the unpatched model. With ``dtype`` set, kept frame/global outputs are cast
-before the concatenation, and a forward pre-hook on each head's first LayerNorm (DPT ``norm``, camera head
-``token_norm``; the first op on the tokens in both) casts each chunk back to the head's parameter dtype, so the
-heads compute in fp32 as upstream does.
-
-It is an instance patch like :func:`saf3r_adapters.patch`, and the two combine in either order (saf3r patches the
-global blocks' attention modules, this the aggregator)::
+"""A memory-lean inference path for VGGT: the aggregator keeps only the layer outputs its heads read (:func:`lean`;
+outputs bitwise those of the unpatched model). Why, how, and the memory it saves: docs/design.md, "VGGT's lean
+path". It combines with :func:`saf3r_adapters.patch` in either order::
 
     with lean(model, dtype=torch.bfloat16), saf3r.patch(model, profile):
         predictions = model(images)
@@ -85,12 +52,14 @@ class LeanHandle:
         keep_layers: the aggregator layers whose outputs are kept (sorted).
         dtype: the dtype kept outputs are stored in, or None for the dtype the blocks produce.
         last_kept_bytes: bytes of the kept layer outputs of the latest forward (None before the first).
+        last_kept_dtype: their dtype (None before the first forward).
     """
 
     def __init__(self, model: nn.Module, keep_layers: tuple[int, ...], dtype: torch.dtype | None,
                  guard_track_head: bool):
         self.model, self.keep_layers, self.dtype = model, keep_layers, dtype
         self.last_kept_bytes: int | None = None
+        self.last_kept_dtype: torch.dtype | None = None
         agg = model.aggregator
         self._aggregator = agg
         self._keep = frozenset(keep_layers)
@@ -124,9 +93,19 @@ class LeanHandle:
             has one entry per layer: ``[B, S, P, 2C]`` at :attr:`keep_layers`, None elsewhere."""
             outputs, patch_start_idx = upstream_forward(images)
             outputs = [x if i in self._keep else None for i, x in enumerate(outputs)]
-            self.last_kept_bytes = sum(x.numel() * x.element_size() for x in outputs if x is not None)
+            kept = [x for x in outputs if x is not None]
+            self.last_kept_bytes = sum(x.numel() * x.element_size() for x in kept)
+            self.last_kept_dtype = kept[-1].dtype
             return outputs, patch_start_idx
         return forward
+
+    def describe(self, frame_counts: Iterable[int], image_hw: tuple[int, int]) -> dict[str, Any]:
+        """What a benchmark records of this lean path: ``keep_layers``, the aggregator ``depth``, the storage
+        ``dtype`` and, per frame count, the fp32 bytes of one layer output (:func:`layer_output_bytes`)."""
+        return {"keep_layers": list(self.keep_layers), "depth": self._aggregator.depth,
+                "dtype": "as produced" if self.dtype is None else str(self.dtype),
+                "layer_output_bytes_fp32": {str(s): layer_output_bytes(self.model, s, image_hw, 4)
+                                            for s in frame_counts}}
 
     @property
     def active(self) -> bool:

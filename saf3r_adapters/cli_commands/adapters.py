@@ -18,6 +18,10 @@ def run(args) -> int:
         state = "ready" if not missing else f"upstream missing ({', '.join(missing)}): {adapter.install_advice()}"
         print(f"{name:14s} plugin={registry.adapter_source[name]:14s} models={', '.join(adapter.model_names)}")
         print(f"{'':14s} {state}")
+        if adapter.resolution is not None:
+            print(f"{'':14s} resolution: {adapter.resolution.describe()}")
+        if adapter.demo_model is not None:
+            print(f"{'':14s} demo model: {adapter.demo_model}")
         for profile in sorted(adapter.builtin_profiles()):
             print(f"{'':14s} profile: {profile}")
     for problem in registry.failures:

@@ -1,17 +1,19 @@
 """``saf3r demo``: the built-in end-to-end example, offline. Renders a procedural room with exact ground truth, runs
-DA3-small dense and sparse, and writes exports, metrics and a one-page report."""
+a model (by default the adapters' demo model, DA3-small) dense and sparse, and writes exports, metrics and a
+one-page report."""
 from __future__ import annotations
 
 NAME = "demo"
-HELP = ("offline end-to-end demo: render a procedural multi-view scene with ground truth, run DA3-small dense and "
-        "sparse, write exports, metrics (JSON) and a one-page report (PNG)")
+HELP = ("offline end-to-end demo: render a procedural multi-view scene with ground truth, run a model (default "
+        "DA3-small) dense and sparse, write exports, metrics (JSON) and a one-page report (PNG)")
 
-MODEL = "da3-small"
-HUB_ID = "depth-anything/DA3-SMALL"
 SPARSE_PROFILE = "uniform:stride,stride=4"
 
 
 def add_arguments(parser) -> None:
+    parser.add_argument("--model", default=None,
+                        help="model name, as in `saf3r run` (default: the demo model an installed adapter declares, "
+                             "da3-small with the bundled adapters; `saf3r adapters` lists it)")
     parser.add_argument("--out", default="saf3r_demo", metavar="DIR", help="output folder (default: saf3r_demo)")
     parser.add_argument("--overwrite", action="store_true", help="replace what an earlier saf3r run wrote in --out (other files there are kept)")
     parser.add_argument("--views", type=int, default=8, help="number of rendered views (default: 8)")
@@ -20,21 +22,36 @@ def add_arguments(parser) -> None:
     parser.add_argument("--profile", default=SPARSE_PROFILE,
                         help=f"sparse profile, as in `saf3r run` (default: {SPARSE_PROFILE})")
     parser.add_argument("--weights", default=None,
-                        help=f"DA3-small weights (default: {HUB_ID} if it is in the local Hugging Face cache, "
-                             "else a seeded random init; the demo never downloads)")
+                        help="the model's weights (default: its published weights if they are in the local Hugging "
+                             "Face cache, else a seeded random init; the demo never downloads)")
     parser.add_argument("--device", default=None, help="torch device (default: cuda if available, else cpu)")
     parser.add_argument("--seed", type=int, default=None,
                         help="seed of the random init when the weights are not cached (default: 0)")
     parser.add_argument("--quiet", action="store_true", help="no progress messages on stderr")
 
 
-def cached_weights() -> str | None:
-    """The local snapshot folder of DA3-small's Hub weights, if the Hugging Face cache has them (no network)."""
+def default_model() -> str:
+    """The :attr:`~saf3r_adapters.Adapter.demo_model` of the first installed adapter (by name) that declares one."""
+    from saf3r_adapters.errors import Saf3rError
+    from saf3r_adapters.registry import get_registry
+
+    for _, adapter in sorted(get_registry().adapters.items()):
+        if adapter.demo_model is not None:
+            return adapter.demo_model
+    raise Saf3rError("no installed adapter declares a demo model; pass --model NAME (`saf3r adapters` lists the "
+                     "model names)")
+
+
+def cached_weights(hub_id: str | None) -> str | None:
+    """The local snapshot folder of Hub repo ``hub_id``'s weights, if the Hugging Face cache has them (no
+    network)."""
     from pathlib import Path
 
     from huggingface_hub import try_to_load_from_cache
 
-    found = try_to_load_from_cache(HUB_ID, "model.safetensors")
+    if hub_id is None:
+        return None
+    found = try_to_load_from_cache(hub_id, "model.safetensors")
     return str(Path(found).parent) if isinstance(found, str) else None
 
 
@@ -59,6 +76,7 @@ def run(args) -> int:
     from saf3r_adapters.exports import export_prediction
     from saf3r_adapters.metrics import prediction_deviation
     from saf3r_adapters.outputs import output_folder
+    from saf3r_adapters.registry import get_registry
     from saf3r_adapters.report import write_report
 
     from .eval import format_table
@@ -67,18 +85,22 @@ def run(args) -> int:
     if args.views < 3:
         raise Saf3rError(f"--views must be at least 3 (trajectory metrics need non-collinear cameras), "
                          f"got {args.views}")
+    model_name = args.model or default_model()
+    adapter = get_registry().adapter_for_model_name(model_name)  # an unknown model fails before anything is written
     device = I.resolve_device(args.device)
-    weights = args.weights or cached_weights() or "random"
+    weights = args.weights or cached_weights(adapter.hub_ids.get(model_name)) or "random"
     with output_folder(args.out, args.overwrite) as stage:
         log(args, f"rendering {args.views} views of {args.width}x{args.height} pixels")
         scene = render_demo_scene(args.views, args.height, args.width)
         paths = write_scene(scene, stage / "scene")
-        log(args, f"building {MODEL} on {device}")
+        log(args, f"building {model_name} on {device}")
         seed = seed_of(args)
-        adapter, model, weights = I.load_model(MODEL, weights, device, seed)
+        adapter, model, weights = I.load_model(model_name, weights, device, seed)
         announce_weights(args, weights, seed)
         profile = I.resolve_profile(args.profile, model, adapter)
-        inputs = adapter.preprocess(model, paths, max(args.height, args.width))
+        # the scene is rendered at the size it runs at, where the model's resolution setting can keep it
+        resolution = None if adapter.resolution is None else adapter.resolution.for_image(args.height, args.width)
+        inputs = adapter.preprocess(model, paths, resolution)
         dtype = I.resolve_dtype("auto", device)
         progress = not args.quiet and sys.stderr.isatty()
         results = {}
@@ -93,7 +115,7 @@ def run(args) -> int:
         dense, sparse = results["dense"], results["sparse"]
         speedup_line = I.speedup_line(dense.stats, sparse.stats)
         record = {
-            "model": MODEL, "weights": weights, "pretrained": weights != "random", "seed": seed,
+            "model": model_name, "weights": weights, "pretrained": weights != "random", "seed": seed,
             "profile": args.profile,
             "views": args.views, "image_size": [args.height, args.width],
             "vs_ground_truth": {name: scene_metrics(r.prediction, scene) for name, r in results.items()},
@@ -104,17 +126,17 @@ def run(args) -> int:
         (stage / "metrics.json").write_text(json.dumps(record, indent=1))
         profile.save(stage / "profile.yaml")
         table = format_table(record["vs_ground_truth"])
-        note = (f"weights: RANDOM INIT (seed {seed}) - pretrained DA3-small weights are not in the local cache and "
+        note = (f"weights: RANDOM INIT (seed {seed}) - pretrained {model_name} weights are not in the local cache and "
                 "the demo does not download, so depth and poses are not meaningful; the pipeline, sparsity and "
                 "timing are real" if weights == "random" else f"weights: {weights}")
-        write_report(stage / "report.png", f"saf3r demo: {MODEL}, dense vs {args.profile}", note,
+        write_report(stage / "report.png", f"saf3r demo: {model_name}, dense vs {args.profile}", note,
                      profile, scene.images, {"dense": dense.prediction.depth, "sparse": sparse.prediction.depth},
                      {"dense": dense.stats.seconds, "sparse": sparse.stats.seconds},
                      [f"sparsity {100 * sparse.stats.sparsity:.1f}% of global-attention FLOPs",
                       speedup_line, "", "vs ground truth:", table, "",
                       "sparse vs dense:", *(f"  {p}" for p in deviation_parts(record["sparse_vs_dense"]))],
                      ground_truth=scene.depth)
-    print(f"saf3r demo: {MODEL}, weights: {I.describe_weights(weights, seed)}")
+    print(f"saf3r demo: {model_name}, weights: {I.describe_weights(weights, seed)}")
     for result in results.values():
         print(f"  {result.stats.summary()}")
     print(f"  {speedup_line}")

@@ -27,7 +27,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--frames", type=int, default=128,
                         help="at most this many frames per scene, sampled uniformly (default: 128)")
     parser.add_argument("--resolution", type=int, default=None,
-                        help="input size for the model's preprocessing (default: the model's own)")
+                        help="processing resolution of the model's preprocessing, as in `saf3r run` (what it "
+                             "means: `saf3r adapters`; default: the model's own)")
     parser.add_argument("--out", required=True, help="output profile (YAML; created with its parent folders)")
     parser.add_argument("--overwrite", action="store_true", help="replace an existing --out file (never one of the inputs)")
     parser.add_argument("--device", default=None, help="torch device (default: cuda if available, else cpu)")

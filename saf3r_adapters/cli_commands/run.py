@@ -16,9 +16,8 @@ def add_model_arguments(parser) -> None:
                         help="Hugging Face Hub id, local checkpoint (file or folder), or 'random' "
                              "(default: the model's published weights)")
     parser.add_argument("--resolution", "--process-res", dest="resolution", type=int, default=None,
-                        help="processing resolution of the model's preprocessing: DA3 longest side (default 504), "
-                             "VGGT width (518), pi3 pixels per frame (255000), MapAnything resolution set (518 or "
-                             "504)")
+                        help="processing resolution of the model's preprocessing; what the number means and its "
+                             "default are the model's own (`saf3r adapters` lists them; default: the model's)")
     parser.add_argument("--device", default=None, help="torch device (default: cuda if available, else cpu)")
     parser.add_argument("--dtype", choices=["auto", "fp32", "bf16", "fp16"], default="auto",
                         help="autocast dtype (default: bf16 on CUDA, fp16 where bf16 is unsupported, fp32 on CPU)")
