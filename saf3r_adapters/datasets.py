@@ -1,53 +1,6 @@
-"""Readers for the benchmark layouts the SAF3R paper evaluates on, and how each benchmark scores a scene.
-
-Layouts (``ROOT`` is ``saf3r eval --root``):
-
-- ``7scenes`` (DA3-Bench, ``depth_anything_3/bench/datasets/sevenscenes.py``)::
-
-      ROOT/7Scenes/<scene>/seq-01/frame-XXXXXX.{color.png, depth.png, pose.txt}   (stairs: seq-02)
-      ROOT/7Scenes/meshes/<scene>.ply
-
-  ``pose.txt`` is camera-to-world (4×4); fixed intrinsics fx = fy = 585, cx = 320, cy = 240; depth PNG in mm,
-  0 and 65535 invalid.
-- ``eth3d`` (DA3-Bench, ``eth3d.py``)::
-
-      ROOT/<scene>/images/<name from images.txt>
-      ROOT/<scene>/dslr_calibration_jpg/{cameras.txt, images.txt}   (COLMAP text; images.txt is world-to-camera)
-      ROOT/<scene>/combined_mesh.ply
-      ROOT/<scene>/ground_truth_depth/dslr_images/<name> (raw float32, optional),
-      ROOT/<scene>/masks_for_images/dslr_images/<name>.png (optional; 1 = invalid)
-
-  The views DA3-Bench filters out (``ETH3D_FILTER_KEYS``) are left out here too.
-- ``co3d`` (VGGT evaluation, ``evaluation/test_co3d.py``)::
-
-      ROOT/annotations/<category>_test.jgz   (gzip JSON: {sequence: [{"filepath", "R", "T", ...}, ...]})
-      ROOT/<filepath>                         (e.g. ROOT/apple/<sequence>/images/frame000001.jpg)
-
-  ``R``, ``T`` are PyTorch3D world-to-view, converted to OpenCV as ``convert_pt3d_RT_to_opencv`` does; sequences
-  with ``T[0] + T[1] + T[2] > 1e5`` in any frame are skipped, as there. Pose only.
-- ``scannet`` (FastVGGT / SAF3R ``evaluate_scannet.py``)::
-
-      ROOT/<scene>/color/<frame id>.jpg, ROOT/<scene>/pose/<frame id>.txt (camera-to-world 4×4; inf/nan skipped)
-      ROOT/<scene>/<scene>_vh_clean_2.ply    (ground-truth point cloud: its vertices)
-
-  Poses are made relative to the first valid frame, as there.
-
-Frames: a scene with more than ``max_frames`` frames keeps ``max_frames`` spread uniformly
-(:func:`uniform_frame_indices`: ``np.linspace(0, N - 1, max_frames).astype(int)``, SAF3R's ``sample_mode: uniform``).
-
-Scoring (:func:`evaluate_scene`):
-
-- ``7scenes``, ``eth3d``: pose AUC in DA3-Bench's convention, and reconstruction (DA3-Bench ``recon_unposed``):
-  Sim(3) from RANSAC-Umeyama on the camera centres (seed 42), predicted depth scaled and masked by the valid
-  ground-truth pixels, unprojected with the aligned cameras, compared with points sampled from the ground-truth mesh
-  by :func:`~saf3r_adapters.metrics.reconstruction_metrics` with DA3-Bench's thresholds and voxel sizes.
-  **Difference:** DA3-Bench fuses the depth maps into a TSDF volume (Open3D) and samples 1M points from the fused
-  mesh; saf3r compares the unprojected depth points directly (no TSDF), so its absolute numbers are not those of
-  DA3-Bench tables; dense-versus-sparse differences are what it is for.
-- ``co3d``: pose AUC in VGGT's convention, pair errors pooled per category (as VGGT), categories averaged.
-- ``scannet``: ATE / ARE / RPE (:func:`~saf3r_adapters.metrics.trajectory_errors`) and the FastVGGT Chamfer
-  distance of the depth points with confidence >= 1.0 (SAF3R's threshold), mapped by the first ground-truth pose
-  and scaled by the bounding-box ratio.
+"""Readers for the benchmark layouts the SAF3R paper evaluates on (``7scenes``, ``eth3d``, ``co3d``, ``scannet``) and
+how each benchmark scores a scene (:func:`evaluate_scene`). Layouts, frame sampling and scoring: docs/design.md,
+"Evaluation datasets".
 """
 from __future__ import annotations
 

@@ -1,30 +1,6 @@
-"""Measured kernel latencies: the time cost model of the profiler (``saf3r profile --budget time``).
-
-FLOPs do not predict run time across kinds (a gathered-key Triton kernel runs far below dense SDPA's rate, a
-strided view at about its rate), so the time budget uses latencies measured on the target device. A
-:class:`LatencyTable` holds, for a fixed grid of kernel specs (:func:`table_specs`), each spec's time on one global
-layer as a multiple of dense SDPA's time on the same q/k/v (``time_ratio``), measured once per device:
-
-- CUDA: CUDA-event timing, the fast kernels (``backend="auto"``), bf16, a VGGT-size layer (16 heads of dim 64,
-  :data:`CUDA_LAYOUT`); the first call of each spec (Triton compile and autotune) is timed apart and not counted.
-- CPU: wall-clock timing of the reference kernels on a small layer (:data:`CPU_LAYOUT`), so that the time budget
-  can be exercised without a GPU; such a table says nothing about GPU run time.
-
-The estimate for a spec at another layout (the calibration layout) keeps its measured *slowdown*, time relative to
-its FLOP share::
-
-    time(spec, X) / time(dense, X)  ≈  slowdown(spec) · flops(spec, X) / flops(dense, X),
-    slowdown(spec) = time_ratio(spec) / (flops(spec, T) / flops(dense, T))          (T: the table's layout)
-
-with the spec's entry, or the nearest measured entry of the same kind and variant (nearest stride / Top-K on a log
-scale; keep_special / keep_anchor ignored). ``dino_topk`` also has a per-input cost, paid once per forward by the
-first head that needs it and shared by every later one: its index (and key-list) build, ``build_heads`` in units of
-one dense head's time at the table's layout, kept as is at other layouts.
-
-Where a table comes from (:func:`latency_table`): a file given explicitly; else a table shipped with saf3r for the
-device (``saf3r_adapters/latency_tables/latency-<device>.json``, measured by ``benchmarks/latency_table.py``); else
-the user's cache (``~/.cache/saf3r/latency-<device>.json``, or ``$SAF3R_CACHE_DIR``); else it is measured on the
-spot (one line on stderr says so) and cached.
+"""Measured kernel latencies, the time cost model of the profiler (``saf3r profile --budget time``):
+:class:`LatencyTable` and :func:`latency_table`. The model and where tables come from: docs/design.md, "Latency
+tables".
 """
 from __future__ import annotations
 

@@ -1,35 +1,6 @@
-"""Evaluation metrics, matching the reference implementations the SAF3R paper reports with.
-
-All poses are OpenCV camera-from-world (``[N, 3|4, 4]``, see :mod:`saf3r_adapters.prediction`); everything is
-computed in float64 numpy.
-
-- Camera-pose AUC from pairwise relative rotation / translation angles (RRA / RTA), two conventions:
-
-  * ``"vggt"`` — facebookresearch/vggt ``evaluation/test_co3d.py::se3_to_relative_pose_error`` (Co3D):
-    the relative pose of pair (i, j) is ``T_i · T_j⁻¹`` (camera j → camera i), the geometric relative pose of
-    camera-from-world matrices.
-  * ``"da3"`` — ``depth_anything_3/bench/utils.py::compute_pose`` (DA3-Bench: 7Scenes, ETH3D, ...): both
-    trajectories are first aligned to their first camera (``T · T_0⁻¹``), then the pair's pose is
-    ``T_i⁻¹ · T_j``. That order is the relative pose of camera-to-world matrices applied to camera-from-world
-    ones; it is zero for a prediction exact up to Sim(3), but is a different number from ``"vggt"``. saf3r
-    reproduces it as is, so that DA3-Bench tables can be compared.
-
-  In both, the rotation error is ``arccos(1 - 2·max(1 - ⟨q, q'⟩², 1e-15))`` (computed from the trace of
-  ``R_gtᵀ R_pred``, which is the same quantity), the translation error the angle between the unit translations,
-  folded to [0°, 90°] (sign ambiguity), non-finite → 1e6 rad; AUC@τ is the mean of the cumulative histogram of
-  ``max(RRA, RTA)`` over 1° bins 0..τ (numpy's last bin includes τ).
-
-- ATE / ARE / RPE (ScanNet, FastVGGT protocol with the SAF3R fix): evo 1.34.0 ``main_ape.ape`` /
-  ``main_rpe.rpe`` on camera-to-world trajectories (the fix: FastVGGT passed camera-from-world matrices, see
-  FastVGGT issue #37) with ``align=True, correct_scale=True, align_origin=True``: Sim(3) Umeyama alignment of
-  the camera centres, then the first estimated pose is moved onto the first reference pose. ATE = RMSE of centre
-  distances, ARE = RMSE of ``angle(R_estᵀ R_ref)`` in degrees, RPE over consecutive frames (delta = 1).
-
-- Reconstruction (DA3-Bench ``evaluate_3d_reconstruction``): accuracy = mean nearest-neighbour distance
-  prediction → ground truth, completeness = ground truth → prediction, overall (the Chamfer distance DA3-Bench
-  reports) = their mean, precision / recall = share of distances below the threshold (strict), F-score. Optional
-  voxel down-sampling as Open3D's ``voxel_down_sample`` does it. :func:`chamfer_distance_fastvggt` is the ScanNet
-  variant (clipped distances, sum of both means).
+"""Evaluation metrics matching the reference implementations the SAF3R paper reports with: pose AUC (VGGT's and
+DA3-Bench's conventions), ATE / ARE / RPE, reconstruction. Float64 numpy on OpenCV camera-from-world poses
+``[N, 3|4, 4]``; the conventions: docs/design.md, "Metrics".
 """
 from __future__ import annotations
 

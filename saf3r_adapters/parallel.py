@@ -1,38 +1,6 @@
-"""Head-parallel (Ulysses-style) global attention across processes, through ``torch.distributed``.
-
-Every rank of a process group holds a contiguous shard of the frames of the batch (``[B, S_r, ...]``, shards as
-even as possible, earlier ranks one frame more). Everything frame-local — DINO, the frame blocks, the MLPs of the
-global blocks, the prediction heads — runs on that shard. A patched global-attention layer computes q, k, v of its
-own tokens for all heads, then
-
-1. one all-to-all, frames → heads: rank r receives, from every rank, the tokens of its heads, so it holds q, k, v
-   ``[B, H_r, N, D]`` of the full sequence for its heads ``H_r``;
-2. runs its heads' sparse plan (:func:`saf3r_kernels.run_layer`, the kernels unchanged) on the full sequence;
-3. one all-to-all back, heads → frames: every rank gets all heads of its own tokens, ``[B, H, N_r, D]``.
-
-Heads go to ranks by their FLOP cost on the current input's layout (``spec.flops``), longest first onto the
-least-loaded rank (LPT), not in contiguous blocks, so ranks finish together; the head count per rank may differ,
-and the all-to-alls carry per-rank sizes (``all_to_all_single`` with split sizes). ``handle.assignment`` records
-each rank's heads and FLOP share.
-
-Whole-sequence state is made the same on every rank: DINO patch features (for ``dino_topk`` with
-``source="dino"``) are all-gathered, the DINO-Top-K index of ``source="qk"`` (built in a single process from the
-first such head of the first layer that has one) is built by every rank that needs it from that same head (sent
-to them as an extra head at that layer), and the anchor frame is the model's (see the adapters'
-:class:`FramePlan`). What each model needs beyond splitting its input and gathering its outputs — VGGT's and DA3's
-first-frame camera tokens, VGGT's cross-frame camera head, DA3's reference-view reordering — is in the adapter's
-:class:`FramePlan` (``Adapter.frame_parallel``).
-
-Options (:class:`HeadParallel`): ``outputs="shard"`` keeps each rank's outputs local instead of all-gathering
-them; ``dense="ring"`` runs all-dense layers through torch's context-parallel ring attention
-(:func:`ring_attention`) instead of the all-to-alls; ``time_collectives`` times the all-to-alls.
-
-Use::
-
-    torch.distributed.init_process_group()          # torchrun sets the rendezvous; nccl on GPUs, gloo on CPU
-    with saf3r.patch(model, prof, parallel=saf3r.HeadParallel()):
-        out = model(images)                         # every rank passes the same full [B, S, 3, H, W] input
-                                                    # and gets the same full outputs
+"""Head-parallel (Ulysses-style) global attention across processes through ``torch.distributed``: frames sharded over
+the ranks, one all-to-all to heads and one back per global layer (``saf3r.patch(model, prof,
+parallel=HeadParallel())``). How it works: docs/design.md, "Head parallelism".
 """
 from __future__ import annotations
 

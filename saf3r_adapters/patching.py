@@ -23,12 +23,24 @@ input's :class:`KernelContext` (layout, DINO features, index cache). The profile
 
 
 class PatchHandle:
-    """A live patch. ``remove()`` (or leaving the ``with`` block) restores the model exactly.
+    """A live patch of one model instance, returned by :func:`patch`. ``remove()`` (or leaving the ``with`` block)
+    restores the model exactly: the patched modules' own ``forward`` and no hooks.
+
+    While active, each global-attention module's forward runs its own projections, norms and RoPE and hands
+    ``q, k, v`` ``[B, H, N, D]`` to the kernels of its profile layer, with ``N`` the tokens of ``last_layout``
+    (e.g. ``S · (1 + 4 + h·w)`` for VGGT on images ``[B, S, 3, H, W]``).
 
     Attributes:
-        last_layout: the :class:`TokenLayout` of the latest input.
+        model: the patched instance.
+        adapter: the :class:`Adapter` that handles it.
+        profile: the applied :class:`Profile` (checked against the model when the patch was made).
+        backend: ``"auto"``, ``"reference"`` or ``"fast"``, as passed to :func:`patch`.
+        lean_attention: whether every global layer attends a chunk of heads at a time.
+        sites: the patched :class:`AttnSite` list, ordered by global layer.
+        last_layout: the :class:`TokenLayout` of the latest input (None before the first forward).
         last_anchor: ``[B]`` input-frame index of the anchor the model chose for the latest input (models whose
             anchor is chosen per input), else None.
+        active: True until :meth:`remove`.
     """
 
     def __init__(self, model: nn.Module, adapter: Adapter, profile: Profile, backend: str,

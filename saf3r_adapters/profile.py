@@ -37,6 +37,35 @@ _MODEL_KEYS = {"adapter", "name", "num_layers", "num_heads", "head_dim"}
 
 @dataclass
 class Profile:
+    """Which kernel every head of every global-attention layer of one model uses; what :func:`saf3r_adapters.patch`
+    applies and the profiler writes. Loaded with :func:`saf3r_adapters.load_profile`, made uniform with
+    :func:`saf3r_adapters.uniform_profile`; saved as the YAML of the module docstring.
+
+    A global layer of a model run on images ``[B, S, 3, H, W]`` attends over ``[B, H_heads, N, D]`` with
+    ``N = S · tokens_per_frame + global tokens`` (:class:`saf3r_kernels.TokenLayout`); the profile gives each of
+    its ``num_heads`` heads one :class:`~saf3r_kernels.KernelSpec`. Layers count global layers only (``0..L-1``,
+    the order of :meth:`Adapter.global_sites`), and every head is listed: nothing is dense by omission.
+
+    Attributes:
+        adapter: name of the adapter the profile is for (e.g. ``da3``); :meth:`check_model` refuses a model
+            handled by another.
+        model: the model identity it was made for (:meth:`Adapter.model_identity`, e.g. ``da3-small``); another
+            identity with the same layer and head counts is accepted with a warning.
+        num_heads: heads per global layer H.
+        layers: ``L`` tuples of ``H`` kernel specs; ``layers[l][h]`` is the kernel of head ``h`` of global layer
+            ``l``. Equal specs within a layer run as one batched head group.
+        head_dim: head dimension D, or None when not recorded (then not checked; :meth:`sparsity` assumes 64).
+        provenance: how the profile was made: ``made_by`` (the tool), ``saf3r_version``, ``created`` (ISO time)
+            and tool-specific keys (e.g. ``source``, ``kernel``).
+        search: what :func:`saf3r_adapters.profile_model` recorded, None for other profiles: ``method``,
+            ``metric``, ``budget`` (``flops`` or ``time``), ``tie_rule``, ``qk_index`` (owner head, Top-K used),
+            ``sparsity_target`` and ``sparsity``, ``layout`` and ``head_dim`` of the calibration input,
+            ``calibration``, ``baseline`` (the uniform stride), ``budget_flops_per_head``,
+            ``dense_flops_per_head``, ``cost`` (profile vs baseline, in FLOPs and estimated time), ``candidates``
+            (name, kernel, costs), ``over_budget``, ``unpriced``, ``choice`` (per head ``[L][H]``: ``reason``,
+            ``best``, ``best_nmse``, ``cost``) and, where timed, ``candidate_seconds``.
+    """
+
     adapter: str
     model: str
     num_heads: int

@@ -1,26 +1,6 @@
-"""Offline head profiling: which kernel every global-attention head gets.
-
-The search (SAF3R's, with a cost constraint): run the model densely on calibration scenes; at every global layer and
-for every head, compare each candidate kernel's output with the exact dense output by
-
-    NMSE = ‖O_full − O_sparse‖² / ‖O_full‖²        (per head, summed over batch, tokens and channels)
-
-averaged over scenes. The baseline is a uniform stride at the requested FLOP sparsity; the budget is its cost on the
-calibration layout, in FLOPs (``budget="flops"``: ``spec.flops(layout, head_dim)``, so the chosen profile's sparsity
-is at least the requested one) or in estimated time (``budget="time"``: measured per-kind latencies,
-:mod:`saf3r_adapters.latency`, so the profile's estimated global-attention time is at most the baseline's). Every
-candidate costs at most the budget. Each head gets its lowest-NMSE candidate, except that candidates within
-``max(TIE_RTOL · best, TIE_ATOL)`` of the best NMSE tie and the cheapest of them wins (:func:`select_head`); the
-search record keeps, per head, the reason (clear win, tie, near-exact), the best candidate and both NMSEs and costs.
-
-Shared indices are scored as they run: ``dino_topk(source="qk")`` heads reuse, at inference, the q·k index of the
-first such head of the forward; the search scores them with the index of a fixed owner head and only keeps a Top-K
-group whose owner runs it (see :class:`HeadSearch`).
-
-Scoring streams: each layer's Q/K/V are scored while the forward passes through the layer and then dropped, and the
-candidate kernels run on head chunks sized to ``chunk_bytes``. :func:`profile_model` profiles a model through the
-adapter; :func:`profile_qkv` scores Q/K/V given directly (captured tensors, the planted-structure study). Both share
-:class:`HeadSearch`.
+"""Offline head profiling: which kernel every global-attention head gets, by each candidate's per-head NMSE against
+the dense output under a FLOP or time budget (:func:`profile_model`, :func:`profile_qkv`, :class:`HeadSearch`).
+The search is described in docs/design.md, "Head profiling".
 """
 from __future__ import annotations
 

@@ -33,6 +33,23 @@ class PluginProblem:
 
 
 class Registry:
+    """The installed adapters and kernel kinds, collected from saf3r plugins through pluggy hooks
+    (:mod:`saf3r_adapters.hookspecs`). One process-wide instance: :func:`get_registry`.
+
+    Plugins come from the ``saf3r.adapters`` entry points (unless ``SAF3R_DISABLE_PLUGIN_AUTOLOAD`` is set;
+    ``SAF3R_PLUGINS`` / ``SAF3R_DISABLED_PLUGINS`` pick them) or :meth:`register_plugin`. A plugin that fails to
+    import or register is recorded, not raised, so the others still load.
+
+    Attributes:
+        pm: the ``pluggy.PluginManager``.
+        adapters: ``{adapter name: Adapter}`` of every registered adapter.
+        adapter_source: ``{adapter name: plugin name}`` (the entry-point name for installed plugins).
+        failures: :class:`PluginProblem` per plugin that failed to import or register (``saf3r adapters`` lists
+            them).
+        duplicates: :class:`PluginProblem` per adapter name registered twice (the first stays).
+        skipped: names of entry points left out by ``SAF3R_PLUGINS`` / ``SAF3R_DISABLED_PLUGINS``.
+    """
+
     def __init__(self):
         self.pm = pluggy.PluginManager(hookspecs.PROJECT)
         self.pm.add_hookspecs(hookspecs)

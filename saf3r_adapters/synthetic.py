@@ -1,28 +1,6 @@
-"""Planted-structure study: synthetic global-attention Q/K/V with known head types, to check the profiler and the
-kernels recover what was planted.
-
-A scene has ``S`` frames of ``special`` special tokens and a patch grid (a :class:`TokenLayout`) showing the same
-``P`` scene points, each frame a random permutation of them: every patch has exactly one match in every frame.
-Head types (logits ``q·k/√D``; ``gap`` is the margin of the planted structure over the background):
-
-=================  ==================================================================  =====================
-type               what the head attends                                               kernel family
-=================  ==================================================================  =====================
-``anchor``         the anchor frame (positional pattern inside it), from every query   position
-``fixed_position`` its own frame, with a pattern that depends on the token's slot      position
-                   only (the same in every frame)
-``own_frame``      its own frame, with a pattern of its own per token                  position
-``vertical``       a few salient keys (patch tokens outside the anchor frame), from    vertical
-                   every query
-``correspondence`` each patch query: its matches in every frame                         correspondence
-``scanning``       diffuse (near-uniform) over all tokens, values smooth over          scanning
-                   positions and frames
-=================  ==================================================================  =====================
-
-Families map to kernels: position → ``anchor_frame`` / ``own_frame`` / ``broadcast_anchor``; vertical →
-``qprobe_topk``; correspondence → ``dino_topk``; scanning → ``stride``. DINO-like patch features (the point's
-embedding plus ``dino_noise``) come with the scene so that ``dino_topk(source="dino")`` can find the matches;
-``qk_noise`` (in logit units) perturbs each correspondence head's q and k independently.
+"""Planted-structure study: synthetic global-attention Q/K/V with known head types, to check that the profiler and
+the kernels recover what was planted. Head types and their kernel families: docs/design.md, "Planted-structure
+study".
 """
 from __future__ import annotations
 

@@ -1,39 +1,8 @@
-"""The saf3r adapter contract: standard checks every adapter must pass, as an opt-in pytest plugin.
+"""The saf3r adapter contract: standard checks every adapter must pass, as an opt-in pytest plugin
+(``pytest_plugins = ["saf3r_adapters.testing"]`` and a subclass of :class:`AdapterContract`). Usage and what it
+checks: docs/design.md, "Adapter contract".
 
-Every check runs on a small random-init model of the real upstream classes (``adapter.tiny()`` or a factory you
-give) on CPU. To run the suite for every registered adapter that has a tiny model (built-in and third-party, the
-way timm tests its registry), skipping those whose upstream package is missing::
-
-    # tests/test_saf3r_contract.py
-    pytest_plugins = ["saf3r_adapters.testing"]
-    from saf3r_adapters.testing import AdapterContract
-
-    class TestContract(AdapterContract):
-        pass
-
-To run it for your own adapter only (registered or not), name the cases::
-
-    from saf3r_adapters.testing import AdapterContract, ContractCase
-    from saf3r_mymodel.adapter import MyAdapter
-
-    class TestMyAdapter(AdapterContract):
-        saf3r_contract_cases = [ContractCase(MyAdapter(), image_hw=(32, 48), other_image_hw=(48, 32))]
-
-(``saf3r_contract_cases`` may also be a module-level variable.) Instead of ``pytest_plugins`` you can pass
-``-p saf3r_adapters.testing``. Each test is parametrized by the ``saf3r_case`` fixture, with the adapter's name
-as id: ``pytest -k vggt`` selects one adapter.
-
-What the contract checks (one test each): the global-attention sites (found, counted, ``layer`` = 0..L-1); the
-token layout equals what every global-attention module receives (checked by forward hooks, for two inputs); an
-all-dense profile gives bitwise the unpatched outputs; a uniform sparse profile changes them by a nonzero, bounded
-amount; a profile using every kernel kind runs; the DINO tap gives ``[B, S, P, C]`` features; ``remove()``
-restores the model exactly (outputs, state dict, hooks, instance attributes); a profile for another model is
-rejected; batch > 1 with a non-square grid works (batch elements stay independent); an input the model cannot
-take is rejected with :class:`Saf3rError`, not a bare exception from inside the model; ``build()`` (where the
-adapter has one) rejects unknown model names and missing checkpoints with :class:`Saf3rError`.
-
-Test modules import this module before pytest sees their ``pytest_plugins``, too late for pytest's assertion
-rewriting; the checks carry their own messages, so rewriting is off: PYTEST_DONT_REWRITE.
+The checks carry their own messages, so pytest's assertion rewriting is off: PYTEST_DONT_REWRITE.
 """
 from __future__ import annotations
 

@@ -27,16 +27,33 @@ def register_kind(cls: type["KernelSpec"]) -> type["KernelSpec"]:
 
 @dataclass(frozen=True)
 class KernelSpec:
+    """Base class of the kernel specs: one sparse-attention kind with its parameters, for one head.
+
+    A kernel maps a head's ``q, k, v`` ``[B, H, N, D]`` (``N = layout.num_tokens``) to its output ``[B, H, N, D]``.
+    Subclasses are frozen dataclasses whose fields are the kind's parameters (int, bool, str or float, checked by
+    :func:`spec_from_dict`); they set :attr:`kind`, implement :meth:`flops`, and are made known with
+    :func:`register_kind` (plugins: the ``saf3r_register_kernels`` hook, with a reference implementation).
+
+    Attributes:
+        kind: the kind's name in profiles, e.g. ``"stride"`` (a class attribute).
+        needs_dino_index: True for kinds that read the per-input index built from DINO features (a class
+            attribute).
+    """
+
     kind: ClassVar[str]
     needs_dino_index: ClassVar[bool] = False
 
     def flops(self, layout: TokenLayout, head_dim: int) -> float:
+        """Multiply-adds (×2) of QKᵀ and PV for one head and one batch element on ``layout``; dense attention
+        costs ``4·N²·D``."""
         raise NotImplementedError
 
     def params(self) -> dict[str, Any]:
+        """``{parameter: value}`` of every field."""
         return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
 
     def to_dict(self) -> dict[str, Any]:
+        """``{"kind": ..., **params}``, what profiles store and :func:`spec_from_dict` reads."""
         return {"kind": self.kind, **self.params()}
 
     @property
