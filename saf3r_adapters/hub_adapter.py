@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import importlib
 import os
-import sys
 from types import ModuleType
 from typing import TYPE_CHECKING, Any, Sequence
 
@@ -74,7 +73,7 @@ class HubAdapter(Adapter):
         if self.io_module:
             return importlib.import_module(self.io_module)
         package = type(self).__module__.rpartition(".")[0]
-        if not package or package not in sys.modules:
+        if not package:
             raise Saf3rError(f"adapter {self.name!r}: no io_module set and its module is not in a package")
         return importlib.import_module(f"{package}.io")
 

@@ -257,6 +257,15 @@ def test_hub_adapter_builds_its_model_class_with_its_init_kwargs(tmp_path):
     assert adapter.io().__name__ == "saf3r_da3.io"
 
 
+def test_hub_adapter_without_a_model_class_says_so():
+    class NoModelClass(HubAdapter):
+        name = "no-model-class"
+        model_names = ("x",)
+
+    with pytest.raises(Saf3rError, match="'no-model-class' sets no model_class"):
+        NoModelClass().build("x", "random")
+
+
 # ---- saf3r demo --model ----------------------------------------------------------------------------------------------
 def test_demo_model_is_one_of_the_adapters_models():
     from saf3r_adapters.cli_commands.demo import default_model

@@ -70,6 +70,7 @@ def test_demo_end_to_end(tmp_path):
         assert (out / name).is_file(), name
     assert (out / "report.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["model"] == "da3-small"  # without --model: the demo model the DA3 adapter declares
     assert metrics["views"] == 4 and metrics["runs"]["sparse"]["sparsity"] > 0.4  # stride 4 + the anchor frame of 4
     assert metrics["runs"]["dense"]["sparsity"] == 0.0
     for run in ("dense", "sparse"):
