@@ -7,7 +7,7 @@ from typing import Any, Callable
 import torch
 from torch import nn
 
-from saf3r_kernels import DinoTopK, KernelContext, LayerPlan, TokenLayout, run_layer
+from saf3r_kernels import KernelContext, LayerPlan, TokenLayout, run_layer
 
 from .adapter import Adapter, Attend, AttnSite
 from .errors import Saf3rError
@@ -66,12 +66,13 @@ class PatchHandle:
         layout_module = self.adapter.layout_module(self.model)
         self._hooks.append(layout_module.register_forward_pre_hook(self._begin_input, with_kwargs=True))
         self._hooks.append(layout_module.register_forward_hook(self._end_input))
-        uses_dino = any(isinstance(s, DinoTopK) and s.source == "dino" for heads in self.profile.layers for s in heads)
+        # The specs say whether they read DINO features (KernelSpec.needs_dino_features), plugin kinds included.
+        dino_readers = sorted({s.label for heads in self.profile.layers for s in heads if s.needs_dino_features})
         # A custom attend factory may use DINO features whatever the profile says: capture them when there is a tap.
-        tap = self.adapter.dino_tap(self.model) if uses_dino or attend_factory is not None else None
-        if uses_dino and tap is None:
-            raise Saf3rError(f"profile uses dino_topk(source='dino') but adapter {self.adapter.name!r} has no DINO "
-                             "tap; use source='qk'")
+        tap = self.adapter.dino_tap(self.model) if dino_readers or attend_factory is not None else None
+        if dino_readers and tap is None:
+            raise Saf3rError(f"profile uses kernels that read DINO features ({', '.join(dino_readers)}) but adapter "
+                             f"{self.adapter.name!r} has no DINO tap (for dino_topk, use source='qk')")
         if tap is not None:
             self._hooks.append(tap.module.register_forward_hook(
                 lambda module, args, output: self._set_dino(tap.select(output, self._frames_layout()))))

@@ -38,7 +38,7 @@ from torch import nn
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelContext, KernelSpec, LayerPlan,
                            OwnFrame, QProbeTopK, Stride, TokenLayout, run_layer)
 from saf3r_kernels.dispatch import implementation
-from saf3r_kernels.reference import QUERY_CHUNK, REFERENCE
+from saf3r_kernels.kinds import bytes_per_head
 
 from .adapter import Adapter
 from .calibration import CalibrationScene
@@ -333,11 +333,8 @@ class HeadSearch:
 
     def _heads_per_chunk(self, spec: KernelSpec, q: torch.Tensor, batch: int, num_tokens: int, head_dim: int) -> int:
         """Heads per candidate call within ``chunk_bytes``: the fast kernels hold O(N·D) per head (output and its
-        fp32 error), the reference per-query kinds an fp32 score block of one query chunk."""
-        if implementation(spec.kind, q, self.backend) is not REFERENCE[spec.kind]:
-            per_head = 3 * 4 * batch * num_tokens * head_dim
-        else:
-            per_head = 2 * 4 * batch * min(num_tokens, QUERY_CHUNK) * num_tokens
+        fp32 error), the reference per-query kinds an fp32 score block of one query chunk (the kind table's rule)."""
+        per_head = bytes_per_head(spec.kind, implementation(spec.kind, q, self.backend), batch, num_tokens, head_dim)
         return max(1, min(self.num_heads, self.chunk_bytes // per_head))
 
     # ---- selection ----------------------------------------------------------------------------------------------

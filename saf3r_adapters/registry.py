@@ -152,12 +152,12 @@ def _safe_matches(adapter: Adapter, model) -> bool:
         return False
 
 
-def _register_kernel(spec_class, reference_fn) -> None:
-    from saf3r_kernels.reference import REFERENCE
-    from saf3r_kernels.specs import register_kind
+def _register_kernel(spec_class, reference_fn, fast=None, **display) -> None:
+    """The ``register`` a ``saf3r_register_kernels`` hook receives: an entry of the kernel-kind table (imported
+    here, not at module level, so that loading plugins does not import torch)."""
+    from saf3r_kernels.kinds import register_kind
 
-    register_kind(spec_class)
-    REFERENCE[spec_class.kind] = reference_fn
+    register_kind(spec_class, reference_fn, fast, **display)
 
 
 def _env_list(name: str) -> set[str] | None:

@@ -2,23 +2,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable, Sequence
+from typing import Sequence
 
 import torch
 import torch.nn.functional as F
 
 from .context import KernelContext
-from .reference import REFERENCE
+from .kinds import KernelFn, lookup
 from .specs import Dense, KernelSpec
-
-KernelFn = Callable[[KernelSpec, torch.Tensor, torch.Tensor, torch.Tensor, KernelContext], torch.Tensor]
-
-FAST: dict[str, KernelFn] = {}
-"""kind → fast implementation for CUDA tensors; filled by ``saf3r_kernels.fast`` (Triton / flash paths)."""
-
-
-def register_fast(kind: str, fn: KernelFn) -> None:
-    FAST[kind] = fn
 
 
 @dataclass(frozen=True)
@@ -68,6 +59,9 @@ class LayerPlan:
 
 
 def implementation(kind: str, tensor: torch.Tensor, backend: str) -> KernelFn:
+    """The function that runs ``kind`` on ``tensor``'s device under ``backend``: the kind's fast path on CUDA
+    (``"auto"`` / ``"fast"``) where it has one, else its reference; ``"fast"`` off CUDA or without a fast path is
+    an error."""
     if backend not in ("auto", "reference", "fast"):
         raise ValueError(f"backend must be 'auto', 'reference' or 'fast', got {backend!r}")
     if backend != "reference" and tensor.is_cuda:
@@ -75,11 +69,12 @@ def implementation(kind: str, tensor: torch.Tensor, backend: str) -> KernelFn:
     if backend == "fast" and not tensor.is_cuda:
         raise ValueError("backend 'fast' needs CUDA tensors (the fast kernels are GPU kernels); use 'auto' or "
                          "'reference' on the CPU")
-    if backend != "reference" and tensor.is_cuda and kind in FAST:
-        return FAST[kind]
+    entry = lookup(kind)
+    if backend != "reference" and tensor.is_cuda and entry.fast is not None:
+        return entry.fast
     if backend == "fast":
         raise ValueError(f"no fast implementation for kernel kind {kind!r} (is Triton installed?)")
-    return REFERENCE[kind]
+    return entry.reference
 
 
 def run_layer(plan: LayerPlan, q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, ctx: KernelContext,

@@ -1,4 +1,4 @@
-"""Fast implementations of the kernel kinds, registered in ``dispatch.FAST`` when this module is imported.
+"""Fast implementations of the kernel kinds, put into the kind table (:mod:`.kinds`) when this module is imported.
 
 ``dispatch`` imports it on the first CUDA call. Same calling convention and semantics as ``reference.py``: one
 head group ``q, k, v [B, Hg, N, D]`` (every head of the group shares the spec) → ``[B, Hg, N, D]`` in v's dtype.
@@ -25,7 +25,7 @@ import torch.nn.functional as F
 
 from . import indices
 from .context import KernelContext
-from .dispatch import register_fast
+from .kinds import register_fast
 from .layout import TokenLayout
 from . import reference
 from .specs import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride)
@@ -281,17 +281,14 @@ def _special(layout: TokenLayout, device: torch.device) -> torch.Tensor:
 
 
 # ---- registration ------------------------------------------------------------------------------------------------
-FAST_KERNELS = {
-    Dense.kind: reference.dense,  # already SDPA
-    Skip.kind: reference.skip,
-    Stride.kind: shared_keys,
-    AnchorFrame.kind: shared_keys,
-    QProbeTopK.kind: reference.qprobe_topk,  # gather + one SDPA per group already
-    OwnFrame.kind: own_frame,
-    BroadcastAnchor.kind: broadcast_anchor,
-}
-if triton_dino is not None:
-    FAST_KERNELS[DinoTopK.kind] = dino_topk
-
-for _kind, _fn in FAST_KERNELS.items():
-    register_fast(_kind, _fn)
+# dense, skip and qprobe_topk: the reference is already the fast path (one SDPA call per group; q-probe gathers the
+# kept keys once for the group); registered so that backend="fast" accepts them.
+register_fast(Dense.kind, reference.dense)
+register_fast(Skip.kind, reference.skip)
+register_fast(QProbeTopK.kind, reference.qprobe_topk)
+register_fast(Stride.kind, shared_keys)
+register_fast(AnchorFrame.kind, shared_keys)
+register_fast(OwnFrame.kind, own_frame)
+register_fast(BroadcastAnchor.kind, broadcast_anchor)
+if triton_dino is not None:  # without Triton, dino_topk runs its reference
+    register_fast(DinoTopK.kind, dino_topk)

@@ -1,4 +1,4 @@
-"""PyTorch reference implementation of every kernel kind.
+"""PyTorch reference implementation of every built-in kernel kind (the kind table, :mod:`.kinds`, names them).
 
 Each function takes one head group: q, k, v ``[B, Hg, N, D]`` (all heads of the group share the spec), the spec
 and the per-input :class:`KernelContext`, and returns ``[B, Hg, N, D]`` in v's dtype. Shared-key kinds gather the
@@ -136,16 +136,3 @@ def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
             allowed[:, :, special] = True
         out[:, :, rows] = _masked_attention(q[:, :, rows], k, v, allowed)
     return out
-
-
-REFERENCE = {
-    Dense.kind: dense,
-    Skip.kind: skip,
-    Stride.kind: shared_keys,
-    AnchorFrame.kind: shared_keys,
-    QProbeTopK.kind: qprobe_topk,
-    OwnFrame.kind: own_frame,
-    BroadcastAnchor.kind: broadcast_anchor,
-    DinoTopK.kind: dino_topk,
-}
-"""kind → reference implementation ``fn(spec, q, k, v, ctx) -> out``."""

@@ -14,21 +14,25 @@ from typing import Any, ClassVar
 
 from .layout import TokenLayout
 
-KINDS: dict[str, type["KernelSpec"]] = {}
-
-
-def register_kind(cls: type["KernelSpec"]) -> type["KernelSpec"]:
-    """Class decorator: make a spec class known by its ``kind`` name (used by profiles)."""
-    if cls.kind in KINDS and KINDS[cls.kind] is not cls:
-        raise ValueError(f"kernel kind {cls.kind!r} is already registered by {KINDS[cls.kind].__module__}")
-    KINDS[cls.kind] = cls
-    return cls
-
-
 @dataclass(frozen=True)
 class KernelSpec:
+    """Base of every kernel spec. Subclasses are frozen dataclasses whose fields are the kind's parameters; a kind
+    is usable in profiles once its class is in the kind table (:func:`saf3r_kernels.kinds.register_kind`).
+
+    Attributes:
+        kind: the name profiles use (class attribute).
+        needs_dino_index: the kind reads a per-input index cached in the :class:`KernelContext` (class attribute):
+            the patch keeps that index alive up to the last layer that reads it, and runs those layers' heads in
+            chunks to make room for it.
+    """
+
     kind: ClassVar[str]
     needs_dino_index: ClassVar[bool] = False
+
+    @property
+    def needs_dino_features(self) -> bool:
+        """The kernel reads ``ctx.dino_features``, so the patch must install the adapter's DINO tap."""
+        return False
 
     def flops(self, layout: TokenLayout, head_dim: int) -> float:
         raise NotImplementedError
@@ -72,10 +76,12 @@ def spec_from_dict(data: dict[str, Any], where: str = "kernel") -> KernelSpec:
     """Build a spec from ``{"kind": ..., <params>}``; errors name ``where`` and the offending key."""
     if not isinstance(data, dict) or "kind" not in data:
         raise ValueError(f"{where}: expected a mapping with a 'kind' key, got {data!r}")
+    from .kinds import KINDS  # the table imports this module
+
     kind = data["kind"]
     if kind not in KINDS:
         raise ValueError(f"{where}: unknown kernel kind {kind!r} (known: {', '.join(sorted(KINDS))})")
-    cls = KINDS[kind]
+    cls = KINDS[kind].spec
     fields = {f.name: f for f in dataclasses.fields(cls)}
     params = {k: v for k, v in data.items() if k != "kind"}
     for key, value in params.items():
@@ -109,7 +115,6 @@ def _dense_flops(num_queries: float, num_keys: float, head_dim: int) -> float:
     return 4.0 * num_queries * num_keys * head_dim
 
 
-@register_kind
 @dataclass(frozen=True)
 class Dense(KernelSpec):
     """Every query attends every key (the model's own attention)."""
@@ -120,7 +125,6 @@ class Dense(KernelSpec):
         return _dense_flops(layout.num_tokens, layout.num_tokens, head_dim)
 
 
-@register_kind
 @dataclass(frozen=True)
 class Skip(KernelSpec):
     """The head contributes zeros (its attention output is dropped before the output projection)."""
@@ -147,7 +151,6 @@ class _SharedKeys(KernelSpec):
         return _dense_flops(layout.num_tokens, self.num_keys(layout), head_dim)
 
 
-@register_kind
 @dataclass(frozen=True)
 class Stride(_SharedKeys):
     """Keys ``offset, offset+stride, ...`` of the whole sequence, plus special tokens / anchor frame if kept."""
@@ -167,7 +170,6 @@ class Stride(_SharedKeys):
         return min(layout.num_tokens, math.ceil((layout.num_tokens - self.offset) / self.stride) + self.num_extra_keys(layout))
 
 
-@register_kind
 @dataclass(frozen=True)
 class QProbeTopK(_SharedKeys):
     """Score keys by q̄·k (q̄ = mean query, i.e. the column mean of QKᵀ); every query attends the top keys.
@@ -199,7 +201,6 @@ class QProbeTopK(_SharedKeys):
         return super().flops(layout, head_dim) + scoring
 
 
-@register_kind
 @dataclass(frozen=True)
 class AnchorFrame(KernelSpec):
     """All queries attend the anchor frame's tokens (plus every special token if ``keep_special``)."""
@@ -215,7 +216,6 @@ class AnchorFrame(KernelSpec):
         return _dense_flops(layout.num_tokens, self.num_keys(layout), head_dim)
 
 
-@register_kind
 @dataclass(frozen=True)
 class OwnFrame(KernelSpec):
     """Frame-local attention: each frame's queries attend their own frame (and the global tokens, if any);
@@ -230,7 +230,6 @@ class OwnFrame(KernelSpec):
         )
 
 
-@register_kind
 @dataclass(frozen=True)
 class BroadcastAnchor(KernelSpec):
     """The anchor frame's own attention map A = softmax(q_a k_aᵀ) (T×T) is applied to every frame: O_f = A·V_f.
@@ -245,7 +244,6 @@ class BroadcastAnchor(KernelSpec):
                 + _dense_flops(layout.global_tokens, layout.num_tokens, head_dim))
 
 
-@register_kind
 @dataclass(frozen=True)
 class DinoTopK(KernelSpec):
     """Correspondence attention: each patch query attends, in every frame, the ``topk`` tokens most similar to it.
@@ -273,6 +271,10 @@ class DinoTopK(KernelSpec):
             raise ValueError(f"dino_topk: mode must be 'token' or 'block', got {self.mode!r}")
         if self.source not in ("dino", "qk"):
             raise ValueError(f"dino_topk: source must be 'dino' or 'qk', got {self.source!r}")
+
+    @property
+    def needs_dino_features(self) -> bool:
+        return self.source == "dino"
 
     def keys_per_patch_query(self, layout: TokenLayout) -> int:
         """Keys per patch query; for ``mode="block"`` the worst case (no overlap inside a block)."""

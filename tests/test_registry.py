@@ -16,8 +16,9 @@ import toy_adapter
 from saf3r_adapters import Saf3rError, hookimpl, hookspecs, registry
 from saf3r_adapters.registry import ENTRY_POINT_GROUP, Registry
 from saf3r_kernels import KernelContext, KernelSpec, LayerPlan, TokenLayout, run_layer, spec_from_dict
-from saf3r_kernels.reference import REFERENCE
-from saf3r_kernels.specs import KINDS
+from saf3r_kernels import kinds
+from saf3r_kernels.dispatch import implementation
+from saf3r_kernels.kinds import KINDS
 
 
 def entry_point(name, value):
@@ -238,9 +239,9 @@ def tempered(spec, q, k, v, ctx):
 
 @pytest.fixture
 def restore_kinds():
-    kinds, reference = dict(KINDS), dict(REFERENCE)
+    saved = dict(KINDS)
     yield
-    KINDS.clear(), KINDS.update(kinds), REFERENCE.clear(), REFERENCE.update(reference)
+    KINDS.clear(), KINDS.update(saved)
 
 
 def test_plugin_kernel_kind(restore_kinds):
@@ -251,7 +252,7 @@ def test_plugin_kernel_kind(restore_kinds):
 
     reg = Registry()
     reg.register_plugin(KernelPlugin(), "tempered")
-    assert not reg.failures and KINDS["toy_tempered"] is Tempered
+    assert not reg.failures and KINDS["toy_tempered"].spec is Tempered and KINDS["toy_tempered"].fast is None
     spec = spec_from_dict({"kind": "toy_tempered", "temperature": 0.5})
     assert spec == Tempered(0.5) and spec_from_dict({"kind": "toy_tempered", "temperature": 2}) == Tempered(2)
     with pytest.raises(ValueError, match=r"kernel\.temperature: expected float, got 'hot'"):
@@ -276,7 +277,65 @@ def test_a_kind_name_cannot_be_taken_twice(restore_kinds):
     reg = Registry()
     with pytest.warns(RuntimeWarning, match="kernel kind 'stride' is already registered"):
         reg.register_plugin(KernelPlugin(), "impostor")
-    assert KINDS["stride"].__module__ == "saf3r_kernels.specs"
+    assert KINDS["stride"].spec.__module__ == "saf3r_kernels.specs"
+
+
+def tempered_fast(spec, q, k, v, ctx):
+    return tempered(spec, q, k, v, ctx)
+
+
+def test_plugin_kernel_kind_with_fast_path_and_display(restore_kinds):
+    class KernelPlugin:
+        @hookimpl
+        def saf3r_register_kernels(self, register):
+            register(Tempered, tempered, tempered_fast, code="T", colour="#123456")
+
+    Registry().register_plugin(KernelPlugin(), "tempered")
+    entry = KINDS["toy_tempered"]
+    assert (entry.reference, entry.fast, entry.code, entry.colour) == (tempered, tempered_fast, "T", "#123456")
+    from saf3r_adapters.kind_style import kind_code, kind_colour
+
+    assert kind_code("toy_tempered") == "T" and kind_colour("toy_tempered") == "#123456"
+    # On the CPU the reference runs; "fast" there is an error, as for the built-in kinds.
+    cpu = torch.zeros(1)
+    assert implementation("toy_tempered", cpu, "auto") is tempered
+    with pytest.raises(ValueError, match="needs CUDA"):
+        implementation("toy_tempered", cpu, "fast")
+    if torch.cuda.is_available():
+        assert implementation("toy_tempered", cpu.cuda(), "auto") is tempered_fast
+
+
+@dataclass(frozen=True)
+class FeatureReader(KernelSpec):
+    """A plugin kind that reads the DINO features: dense attention, recording what the context held."""
+
+    kind: ClassVar[str] = "toy_feature_reader"
+    seen: ClassVar[list] = []
+
+    @property
+    def needs_dino_features(self):
+        return True
+
+    def flops(self, layout, head_dim):
+        return 4.0 * layout.num_tokens ** 2 * head_dim
+
+
+def feature_reader(spec, q, k, v, ctx):
+    FeatureReader.seen.append(ctx.dino_features)
+    return F.scaled_dot_product_attention(q, k, v)
+
+
+@torch.no_grad()
+def test_a_plugin_kind_that_needs_dino_features_gets_the_tap(restore_kinds, toy_registry, toy_model):
+    kinds.register_kind(FeatureReader, feature_reader)
+    FeatureReader.seen.clear()
+    with saf3r.patch(toy_model, saf3r.uniform_profile(toy_model, "toy_feature_reader")):
+        toy_model(IMAGES)
+    assert len(FeatureReader.seen) == 2 and all(f is not None for f in FeatureReader.seen)
+    # and no tap without a spec that asks for one
+    FeatureReader.seen.clear()
+    with saf3r.patch(toy_model, saf3r.uniform_profile(toy_model, "dense")):
+        assert hooks_of(toy_model) and not hooks_of(toy_model.patch_embed)
 
 
 # ---- the toy third-party adapter, patched end to end ----------------------------------------------------------------

@@ -1,7 +1,7 @@
 """``saf3r inspect``: a profile's kernel per layer and head, its sparsity, and the search's per-head NMSE."""
 from __future__ import annotations
 
-from saf3r_adapters.kind_style import DARK_KINDS, KIND_CODES, kind_colour
+from saf3r_adapters.kind_style import kind_code, kind_colour, kind_is_dark
 
 NAME = "inspect"
 HELP = ("show a profile: the kernel of every global layer and head, the overall sparsity at a stated layout and, "
@@ -83,7 +83,7 @@ def code(spec) -> str:
     """Short name of a kernel for the tables, e.g. ``S14`` (stride 14), ``Q28``, ``Qk100``, ``D4`` / ``D4qk`` /
     ``D4b`` (block mode), ``anchor``; ``-a`` / ``-s``: the anchor frame / special tokens are not kept."""
     params = spec.params()
-    short = KIND_CODES.get(spec.kind, spec.kind)
+    short = kind_code(spec.kind)
     if spec.kind in ("stride", "qprobe_topk"):
         short += str(params["stride"]) if params.get("stride") else f"k{params['topk']}"
     elif spec.kind == "dino_topk":
@@ -196,7 +196,7 @@ def draw(profile, path) -> None:
     for layer, heads in enumerate(profile.layers):
         for head, spec in enumerate(heads):
             ax.text(head, layer, code(spec), ha="center", va="center", fontsize=6,
-                    color="white" if spec.kind in DARK_KINDS else "black")
+                    color="white" if kind_is_dark(spec.kind) else "black")
     ax.set_xlabel("head")
     ax.set_ylabel("global layer")
     ax.set_xticks(range(profile.num_heads))

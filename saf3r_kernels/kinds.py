@@ -1,0 +1,111 @@
+"""The kernel-kind table: every kind saf3r knows, built-in or from a plugin, is one :class:`Kind` entry here.
+
+An entry ties a kind name to its spec class (parameters, FLOPs, what it needs from the patch), its PyTorch
+reference implementation, its optional fast path for CUDA tensors, and how displays draw it (short code, colour).
+Profiles, the dispatcher, the profiler and ``saf3r inspect`` / the run report all read this table.
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from typing import Callable
+
+import torch
+
+from .context import KernelContext
+from .specs import KernelSpec
+
+KernelFn = Callable[[KernelSpec, torch.Tensor, torch.Tensor, torch.Tensor, KernelContext], torch.Tensor]
+"""``fn(spec, q, k, v, ctx) -> out`` on one head group ``[B, Hg, N, D]``, output in v's dtype."""
+
+UNKNOWN_COLOUR = "#bbbbbb"
+"""Colour of a kind registered without one (plugin kinds)."""
+
+
+@dataclass(frozen=True)
+class Kind:
+    """One kernel kind.
+
+    Attributes:
+        spec: the frozen :class:`KernelSpec` subclass; ``spec.kind`` is the name profiles use.
+        reference: the PyTorch implementation, run on the CPU and wherever no fast path exists.
+        fast: the implementation for CUDA tensors, or None (the reference runs there too). The built-in kinds'
+            fast paths are filled in when :mod:`saf3r_kernels.fast` is imported, which the dispatcher does on the
+            first CUDA call (so Triton is imported only when it can run).
+        code: short name in the layer × head tables of ``saf3r inspect``.
+        colour: its colour in ``saf3r inspect``'s PNG and the run report.
+        dark: the colour is dark enough for white labels.
+    """
+
+    spec: type[KernelSpec]
+    reference: KernelFn
+    fast: KernelFn | None = None
+    code: str = ""
+    colour: str = UNKNOWN_COLOUR
+    dark: bool = False
+
+    @property
+    def name(self) -> str:
+        return self.spec.kind
+
+
+KINDS: dict[str, Kind] = {}
+"""kind name → :class:`Kind`; fill it through :func:`register_kind` (plugins: the ``saf3r_register_kernels`` hook)."""
+
+
+def register_kind(spec: type[KernelSpec], reference: KernelFn, fast: KernelFn | None = None, *,
+                  code: str | None = None, colour: str | None = None, dark: bool = False) -> Kind:
+    """Add a kind to the table. ``code`` defaults to the kind name, ``colour`` to :data:`UNKNOWN_COLOUR`. A name already taken by another spec class is
+    an error (registering the same class again replaces its entry, e.g. on a module reload)."""
+    if not (isinstance(spec, type) and issubclass(spec, KernelSpec) and dataclasses.is_dataclass(spec)
+            and isinstance(getattr(spec, "kind", None), str) and spec.kind):
+        raise TypeError(f"register_kind expects a KernelSpec dataclass with a 'kind' name, got {spec!r}")
+    for name, fn in (("reference", reference), ("fast", fast)):
+        if not (callable(fn) or (name == "fast" and fn is None)):
+            raise TypeError(f"register_kind({spec.kind!r}): {name} must be a function, got {fn!r}")
+    if spec.kind in KINDS and KINDS[spec.kind].spec is not spec:
+        raise ValueError(f"kernel kind {spec.kind!r} is already registered by {KINDS[spec.kind].spec.__module__}")
+    entry = Kind(spec, reference, fast, code or spec.kind, colour or UNKNOWN_COLOUR, dark)
+    KINDS[spec.kind] = entry
+    return entry
+
+
+def register_fast(kind: str, fn: KernelFn) -> None:
+    """Give a registered kind its fast path (``saf3r_kernels.fast`` does this for the built-in kinds)."""
+    KINDS[kind] = dataclasses.replace(lookup(kind), fast=fn)
+
+
+def lookup(kind: str) -> Kind:
+    """The entry of ``kind``; a ValueError naming the known kinds when there is none."""
+    if kind not in KINDS:
+        raise ValueError(f"unknown kernel kind {kind!r} (known: {', '.join(sorted(KINDS))})")
+    return KINDS[kind]
+
+
+def bytes_per_head(kind: str, fn: KernelFn, batch: int, num_tokens: int, head_dim: int) -> int:
+    """Working memory one head of a call of ``fn`` (the implementation the dispatcher chose for ``kind``) holds,
+    for callers that size head chunks (the profiler): a fast path O(N·D) (output and its fp32 error); the reference
+    of a per-query kind an fp32 score block of one query chunk, which bounds every reference."""
+    from .reference import QUERY_CHUNK
+
+    if fn is not lookup(kind).reference:
+        return 3 * 4 * batch * num_tokens * head_dim
+    return 2 * 4 * batch * min(num_tokens, QUERY_CHUNK) * num_tokens
+
+
+def _register_builtins() -> None:
+    from . import reference as r
+    from .specs import AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride
+
+    # Codes and a categorical palette (seaborn "deep"); skip is white: nothing is computed.
+    register_kind(Dense, r.dense, code="dense", colour="#4d4d4d", dark=True)
+    register_kind(Skip, r.skip, code="skip", colour="#ffffff")
+    register_kind(Stride, r.shared_keys, code="S", colour="#4c72b0", dark=True)
+    register_kind(QProbeTopK, r.qprobe_topk, code="Q", colour="#55a868")
+    register_kind(DinoTopK, r.dino_topk, code="D", colour="#c44e52", dark=True)
+    register_kind(AnchorFrame, r.shared_keys, code="anchor", colour="#8172b2", dark=True)
+    register_kind(OwnFrame, r.own_frame, code="frame", colour="#ccb974")
+    register_kind(BroadcastAnchor, r.broadcast_anchor, code="bcast", colour="#64b5cd")
+
+
+_register_builtins()
