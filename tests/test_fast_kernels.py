@@ -1,6 +1,7 @@
-"""Fast kernels against the PyTorch reference, on CPU.
+"""Every kind's fast path against the float64 oracle (:mod:`saf3r_kernels.oracle`) with flash-attention's 2× rule
+(error at most twice the same-dtype baseline's, + 1e-6), on CPU.
 
-The pure-PyTorch fast paths are called directly on CPU tensors. The Triton kernels run under the Triton
+The pure-PyTorch fast paths are called directly on CPU tensors in fp32 and fp16. The Triton kernels run under the Triton
 interpreter (``TRITON_INTERPRET=1``) in one child process — the variable must be set before Triton is imported, and
 setting it here would change every other test module of the pytest process — in fp32 and fp16 (the interpreter's
 bf16 ``tl.dot`` is wrong). The child runs this file as a script and prints one JSON line per case.
@@ -16,8 +17,8 @@ from pathlib import Path
 import pytest
 import torch
 
-from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelContext, OwnFrame, QProbeTopK,
-                           Skip, Stride, TokenLayout, reference)
+from saf3r_kernels import (KINDS, AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelContext, OwnFrame,
+                           QProbeTopK, Skip, Stride, TokenLayout, oracle, reference)
 
 # Small layouts: special tokens before and after the patches, and one with global tokens (MapAnything-like).
 LAYOUTS = {
@@ -44,20 +45,35 @@ def _rel_err(out, ref):
     return ((out.float() - ref.float()).norm() / ref.float().norm().clamp(min=1e-30)).item()
 
 
+def _two_x(spec, layout, q, k, v, out, local_index=None):
+    """``(error, baseline error)`` of ``out`` against the float64 oracle; the baseline is the oracle's computation
+    in q's dtype (q·k and p·v in that dtype, softmax in fp32)."""
+    exact = oracle.attention(spec, layout, q.double(), k.double(), v.double(), local_index=local_index)
+    baseline = oracle.attention(spec, layout, q, k, v, local_index=local_index, dtype=q.dtype)
+    return oracle.relative_error(out, exact), oracle.relative_error(baseline, exact)
+
+
+def _within_2x(error, baseline):
+    return error <= 2 * baseline + 1e-6
+
+
+def test_every_kind_has_fast_path_cases():
+    """A new built-in kind must come with cases here (and a definition in the oracle)."""
+    assert {spec.kind for spec in TORCH_CASES} | {DinoTopK.kind} == set(KINDS)
+
+
+@pytest.mark.parametrize("dtype", [torch.float32, torch.float16], ids=lambda d: str(d).split(".")[-1])
 @pytest.mark.parametrize("layout_name", sorted(LAYOUTS))
 @pytest.mark.parametrize("spec", TORCH_CASES, ids=lambda s: s.label)
-def test_torch_fast_paths_match_reference(spec, layout_name):
-    from saf3r_kernels import fast
+def test_torch_fast_paths_against_the_oracle(spec, layout_name, dtype):
+    from saf3r_kernels import fast  # noqa: F401  (fills in the kinds' fast paths)
 
     layout = LAYOUTS[layout_name]
-    q, k, v = _qkv(layout)
-    out = fast.FAST_KERNELS[spec.kind](spec, q, k, v, KernelContext(layout))
-    ref = reference.REFERENCE[spec.kind](spec, q, k, v, KernelContext(layout))
-    assert out.shape == ref.shape and out.dtype == ref.dtype
-    if isinstance(spec, Skip):
-        assert torch.equal(out, ref)
-    else:
-        assert _rel_err(out, ref) < 1e-5
+    q, k, v = _qkv(layout, dtype=dtype)
+    out = KINDS[spec.kind].fast(spec, q, k, v, KernelContext(layout))
+    assert out.shape == v.shape and out.dtype == v.dtype
+    error, baseline = _two_x(spec, layout, q, k, v, out)
+    assert _within_2x(error, baseline), f"{error:.3g} > 2 × {baseline:.3g} + 1e-6"
 
 
 def test_chunked_qprobe_scores_are_the_column_mean_of_qk(monkeypatch):
@@ -135,13 +151,14 @@ TOPK_CHANNELS = (16, 40, 96)  # one dot chunk, a masked partial chunk, two chunk
 
 
 def _dino_case(spec, layout, dtype, tile=16, heads=2, features=None):
-    """Relative error of the fast dino_topk (Triton) against the reference computed in fp32."""
+    """``(error, baseline error)`` of the fast dino_topk (Triton) against the float64 oracle over the per-frame
+    index the kernel used."""
     from saf3r_kernels import fast
 
     q, k, v = _qkv(layout, batch=2 if features is None else 1, heads=heads, dtype=dtype, seed=1)
-    out = fast.dino_topk(spec, q, k, v, KernelContext(layout, dino_features=features), tile=tile)
-    ref = reference.dino_topk(spec, q.float(), k.float(), v.float(), KernelContext(layout, dino_features=features))
-    return _rel_err(out, ref)
+    ctx = KernelContext(layout, dino_features=features)
+    out = fast.dino_topk(spec, q, k, v, ctx, tile=tile)
+    return _two_x(spec, layout, q, k, v, out, local_index=fast.dino_local_index(spec, q, k, ctx))
 
 
 def _attention_oracle(q, k, v, allowed, dtype):
@@ -192,12 +209,12 @@ def _interpreter_cases():
     """``(name, thunk, bound)``: the thunk returns an error the case must keep at or under ``bound``; with bound
     ``"2x"`` it returns ``(error, baseline error)`` against the float64 oracle."""
     cases = []
-    for dtype, bound in ((torch.float32, 1e-5), (torch.float16, 2e-3)):
+    for dtype in (torch.float32, torch.float16):
         tag = str(dtype).split(".")[-1]
         for layout_name, layout in LAYOUTS.items():
             for spec in DINO_SPECS:
                 cases.append((f"dino_{spec.label}-{layout_name}-{tag}",
-                              lambda spec=spec, layout=layout, dtype=dtype: _dino_case(spec, layout, dtype), bound))
+                              lambda spec=spec, layout=layout, dtype=dtype: _dino_case(spec, layout, dtype), "2x"))
         layout = LAYOUTS["vggt_like"]
         # DINO features exactly representable in the kernel's dtype, so the selection cannot differ.
         feats = torch.nn.functional.normalize(torch.randn(1, layout.num_frames, layout.num_patches, 40,
@@ -205,11 +222,11 @@ def _interpreter_cases():
         feats = feats.to(dtype).float()
         cases.append((f"dino_source_dino-{tag}",
                       lambda dtype=dtype, feats=feats: _dino_case(DinoTopK(topk=4), layout, dtype, features=feats),
-                      bound))
+                      "2x"))
         big = TokenLayout(num_frames=2, grid=(10, 12), special_before=1)  # default 64-query tiles, several per frame
         cases.append((f"dino_tile64-{tag}",
                       lambda dtype=dtype: _dino_case(DinoTopK(topk=3, source="qk"), big, dtype, tile=64, heads=1),
-                      bound))
+                      "2x"))
         for with_extra in (False, True):
             for topk in (1, 3, 4):  # keys per query a multiple of the step (8), and not
                 name = f"query_attention-k{topk}{'-extra' if with_extra else ''}-{tag}"
