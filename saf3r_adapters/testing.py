@@ -85,9 +85,11 @@ class ContractCase:
         other_image_hw: (H, W) of the second input (batch 2), a different non-square grid.
         num_frames: frames per input (3 lets anchor-, frame- and correspondence-kernels differ).
         sparse_kernel: the kernel of the uniform sparse profile.
-        max_relative_change: bound on ``‖sparse − dense‖ / ‖dense‖`` of every output. Random-init models can be
-            ill-conditioned (a tiny DA3's intrinsics move by ~2 under a stride profile), so the default only
-            catches a sparse path that blows outputs up.
+        max_relative_change: bound on ``‖sparse − dense‖ / ‖dense‖`` of every output under ``sparse_kernel``
+            (and some output must change). Set it a small factor above the largest change measured for the case's
+            tiny model (tests/test_contract.py does for the built-in adapters: 0.005 for π³ up to 1.8 for a tiny
+            DA3's ill-conditioned intrinsics); the default, 1.0 (an output moved by its own size), only fails a
+            sparse path that turns outputs into noise.
         skip_reason: set when the case cannot run here (upstream package missing).
     """
 
@@ -97,7 +99,7 @@ class ContractCase:
     other_image_hw: tuple[int, int] = (42, 28)
     num_frames: int = 3
     sparse_kernel: dict[str, Any] = dataclasses.field(default_factory=lambda: {"kind": "stride", "stride": 3})
-    max_relative_change: float = 10.0
+    max_relative_change: float = 1.0
     skip_reason: str | None = None
 
     @property

@@ -2,6 +2,7 @@
 (skipped with their install command when the upstream package is missing) and a third-party package, ``saf3r_toy``
 (tests/thirdparty), found through its own ``saf3r.adapters`` entry point. Also checks that the contract fails
 adapters that break it."""
+import dataclasses
 import sys
 import textwrap
 from pathlib import Path
@@ -27,9 +28,28 @@ def _registered_with_thirdparty():
         reset_registry()
 
 
+MEASURED_CHANGE = {"da3": 1.78, "mapanything": 0.22, "pi3": 0.005, "toyscene": 0.139, "vggt": 0.31, "toy": 0.051}
+"""Largest ``relative_change`` of any output of each case's tiny model under the contract's sparse kernel (stride 3),
+measured on CPU with the contract's seeds. A case's bound is CHANGE_FACTOR above it: a sparse path that moves the
+outputs much more than stride 3 does today fails; if a tiny model or the kernel changes, re-measure."""
+CHANGE_FACTOR = 2.0
+
+
+def _with_measured_bounds(cases):
+    return [dataclasses.replace(c, max_relative_change=CHANGE_FACTOR * MEASURED_CHANGE[c.id])
+            if c.id in MEASURED_CHANGE else c for c in cases]
+
+
+CASES = _with_measured_bounds(_registered_with_thirdparty() + [
+    ContractCase(toy_adapter.ToyAdapter(), image_hw=(16, 24), other_image_hw=(24, 12))])
+
+
+def test_every_contract_case_has_a_measured_bound():
+    assert {c.id for c in CASES} <= set(MEASURED_CHANGE), "measure the new case's change and add it"
+
+
 class TestContract(AdapterContract):
-    saf3r_contract_cases = _registered_with_thirdparty() + [
-        ContractCase(toy_adapter.ToyAdapter(), image_hw=(16, 24), other_image_hw=(24, 12))]
+    saf3r_contract_cases = CASES
 
 
 def test_thirdparty_adapter_comes_from_its_entry_point(monkeypatch):
