@@ -85,11 +85,12 @@ class ContractCase:
         other_image_hw: (H, W) of the second input (batch 2), a different non-square grid.
         num_frames: frames per input (3 lets anchor-, frame- and correspondence-kernels differ).
         sparse_kernel: the kernel of the uniform sparse profile.
-        max_relative_change: bound on ``‖sparse − dense‖ / ‖dense‖`` of every output under ``sparse_kernel``
-            (and some output must change). Set it a small factor above the largest change measured for the case's
-            tiny model (tests/test_contract.py does for the built-in adapters: 0.005 for π³ up to 1.8 for a tiny
-            DA3's ill-conditioned intrinsics); the default, 1.0 (an output moved by its own size), only fails a
-            sparse path that turns outputs into noise.
+        max_relative_change: bound on ``‖sparse − dense‖ / ‖dense‖`` under ``sparse_kernel`` (and some output
+            must change): one bound for every output, or one per output key. Set it a small factor above the
+            changes measured for the case's tiny model (tests/test_contract.py does, per output, for the built-in
+            adapters: from 3e-7 for a tiny VGGT's depth up to 1.8 for a tiny DA3's ill-conditioned intrinsics);
+            the default, 1.0 (an output moved by its own size), only fails a sparse path that turns outputs into
+            noise.
         skip_reason: set when the case cannot run here (upstream package missing).
     """
 
@@ -99,7 +100,7 @@ class ContractCase:
     other_image_hw: tuple[int, int] = (42, 28)
     num_frames: int = 3
     sparse_kernel: dict[str, Any] = dataclasses.field(default_factory=lambda: {"kind": "stride", "stride": 3})
-    max_relative_change: float = 1.0
+    max_relative_change: float | dict[str, float] = 1.0
     skip_reason: str | None = None
 
     @property
@@ -334,10 +335,13 @@ class AdapterContract:
             out = saf3r_case.run(saf3r_case.inputs)
         assert out.keys() == saf3r_case.reference.keys()
         change = relative_change(out, saf3r_case.reference)
+        bounds = saf3r_case.case.max_relative_change
         for key, value in change.items():
             assert torch.isfinite(out[key]).all() or not torch.isfinite(saf3r_case.reference[key]).all(), \
                 f"{key}: non-finite values under the sparse profile"
-            assert value <= saf3r_case.case.max_relative_change, f"{key} changed by {value:.3g} (relative)"
+            bound = bounds.get(key) if isinstance(bounds, dict) else bounds
+            assert bound is not None, f"{key}: no bound for this output in the case's max_relative_change"
+            assert value <= bound, f"{key} changed by {value:.3g} (relative), bound {bound:.3g}"
         assert max(change.values()) > 0, "the sparse profile did not change any output: is the patch applied?"
 
     def test_every_kernel_kind_runs(self, saf3r_case: PreparedCase):

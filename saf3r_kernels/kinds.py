@@ -55,8 +55,8 @@ KINDS: dict[str, Kind] = {}
 
 def register_kind(spec: type[KernelSpec], reference: KernelFn, fast: KernelFn | None = None, *,
                   code: str | None = None, colour: str | None = None, dark: bool = False) -> Kind:
-    """Add a kind to the table. ``code`` defaults to the kind name, ``colour`` to :data:`UNKNOWN_COLOUR`. A name already taken by another spec class is
-    an error (registering the same class again replaces its entry, e.g. on a module reload)."""
+    """Add a kind to the table. ``code`` defaults to the kind name, ``colour`` to :data:`UNKNOWN_COLOUR`. A name
+    already taken by another spec class is an error (the same class again replaces its entry, e.g. on a reload)."""
     if not (isinstance(spec, type) and issubclass(spec, KernelSpec) and dataclasses.is_dataclass(spec)
             and isinstance(getattr(spec, "kind", None), str) and spec.kind):
         raise TypeError(f"register_kind expects a KernelSpec dataclass with a 'kind' name, got {spec!r}")

@@ -32,7 +32,8 @@ def test_builtin_profile_fits_its_architecture(name):
     sites = adapter.global_sites(model)
     profile.check_model(adapter, sites, adapter.model_identity(model))
     # The stated reference input is the model's reference layout; at it, recompute the sparsity two ways.
-    frames, h, w = map(int, re.fullmatch(r"(\d+) frames of (\d+)x(\d+)", profile.provenance["reference_input"]).groups())
+    stated = re.fullmatch(r"(\d+) frames of (\d+)x(\d+)", profile.provenance["reference_input"])
+    frames, h, w = map(int, stated.groups())
     assert adapter.reference_image_hw[profile.model] == (h, w)
     layout = adapter.reference_layout(profile.model, frames)
     # From the kernels' FLOP counts (what the script records, rounded to 4 decimals) ...

@@ -28,15 +28,38 @@ def _registered_with_thirdparty():
         reset_registry()
 
 
-MEASURED_CHANGE = {"da3": 1.78, "mapanything": 0.22, "pi3": 0.005, "toyscene": 0.139, "vggt": 0.31, "toy": 0.051}
-"""Largest ``relative_change`` of any output of each case's tiny model under the contract's sparse kernel (stride 3),
-measured on CPU with the contract's seeds. A case's bound is CHANGE_FACTOR above it: a sparse path that moves the
-outputs much more than stride 3 does today fails; if a tiny model or the kernel changes, re-measure."""
+MEASURED_CHANGE = {
+    "da3": {"depth": 0.000137, "depth_conf": 0.00014, "extrinsics": 0.049, "intrinsics": 1.78},
+    "mapanything": {
+        "0.features.0": 0.167, "0.features.1": 0.207, "0.features.2": 0.216, "0.additional_token_features": 0.208,
+        "0.additional_token_features_per_view.0": 0.172, "0.additional_token_features_per_view.1": 0.208,
+        "0.additional_token_features_per_view.2": 0.22, "1.0.features.0": 0.119, "1.0.features.1": 0.13,
+        "1.0.features.2": 0.13, "1.0.additional_token_features": 0.113,
+        "1.0.additional_token_features_per_view.0": 0.125, "1.0.additional_token_features_per_view.1": 0.0969,
+        "1.0.additional_token_features_per_view.2": 0.132, "1.1.features.0": 0.167, "1.1.features.1": 0.186,
+        "1.1.features.2": 0.193, "1.1.additional_token_features": 0.208,
+        "1.1.additional_token_features_per_view.0": 0.172, "1.1.additional_token_features_per_view.1": 0.168,
+        "1.1.additional_token_features_per_view.2": 0.204
+    },
+    "pi3": {"points": 0.00236, "local_points": 0.00194, "conf": 0.00501, "camera_poses": 0.00108},
+    "toyscene": {"depth": 0.0407, "pose": 0.139, "scene": 0.0577},
+    "vggt": {
+        "pose_enc": 0.306, "pose_enc_list.0": 0.309, "pose_enc_list.1": 0.308, "pose_enc_list.2": 0.307,
+        "pose_enc_list.3": 0.306, "depth": 2.95e-07, "depth_conf": 3.15e-07, "world_points": 1.58e-05,
+        "world_points_conf": 1.18e-06, "images": 0.0
+    },
+    "toy": {"output": 0.0508},
+}
+"""``relative_change`` of every output of each case's tiny model under the contract's sparse kernel (stride 3),
+measured on CPU with the contract's seeds. An output's bound is CHANGE_FACTOR × its change + 1e-6 (float noise: some
+outputs move by ~1e-7): a sparse path that moves an output much more than stride 3 does today fails (skipping every
+global head does, for every case but MapAnything's); if a tiny model or the kernel changes, re-measure."""
 CHANGE_FACTOR = 2.0
 
 
 def _with_measured_bounds(cases):
-    return [dataclasses.replace(c, max_relative_change=CHANGE_FACTOR * MEASURED_CHANGE[c.id])
+    return [dataclasses.replace(c, max_relative_change={key: CHANGE_FACTOR * change + 1e-6
+                                                         for key, change in MEASURED_CHANGE[c.id].items()})
             if c.id in MEASURED_CHANGE else c for c in cases]
 
 
