@@ -36,6 +36,8 @@ import torch.nn.functional as F
 
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelContext, LayerPlan, OwnFrame,
                            QProbeTopK, Stride, TokenLayout, indices, run_layer)
+from saf3r_kernels import oracle as kind_oracle
+from saf3r_kernels.kinds import lookup
 
 HEADS, HEAD_DIM, GRID, SPECIAL = 16, 64, (28, 37), 5
 DEVICE, DTYPE = "cuda", torch.bfloat16
@@ -159,69 +161,12 @@ def sample_rows(layout: TokenLayout, gen: torch.Generator) -> torch.Tensor:
     return torch.cat([pick(patch, ORACLE_ROWS[0]), pick(special, ORACLE_ROWS[1])]).sort().values
 
 
-def allowed_keys(spec, layout: TokenLayout, rows: torch.Tensor, q, k, local_index) -> torch.Tensor:
-    """``[H or 1, R, N]`` bool: which keys each sampled query row attends, from the kind's definition
-    (``local_index``: the per-frame Top-K index the fast path used, for dino_topk)."""
-    n = layout.num_tokens
-    frame_of = torch.full((n,), -1, device=DEVICE)
-    frame_of[:layout.num_frames * layout.tokens_per_frame] = torch.arange(
-        layout.num_frames, device=DEVICE).repeat_interleave(layout.tokens_per_frame)
-    mask = torch.zeros(1, rows.numel(), n, dtype=torch.bool, device=DEVICE)
-    if isinstance(spec, Dense):
-        mask[:] = True
-    elif isinstance(spec, (Stride, AnchorFrame)):
-        mask[..., indices.static_keys(spec, layout, DEVICE)] = True
-    elif isinstance(spec, QProbeTopK):
-        keys = indices.qprobe_keys(spec, q, k, layout)[0]  # [H, L] from fp32 scores
-        mask = torch.zeros(keys.shape[0], rows.numel(), n, dtype=torch.bool, device=DEVICE)
-        mask.scatter_(2, keys[:, None].expand(-1, rows.numel(), -1), True)
-    elif isinstance(spec, OwnFrame):
-        mask[0] = (frame_of[None, :] == frame_of[rows, None]) | (frame_of[None, :] < 0) | (frame_of[rows, None] < 0)
-    elif isinstance(spec, DinoTopK):
-        s, p = layout.num_frames, layout.num_patches
-        patch_pos = layout.patch_index(DEVICE).flatten()
-        patch_id = torch.full((n,), -1, device=DEVICE)
-        patch_id[patch_pos] = torch.arange(s * p, device=DEVICE)
-        frame_base = (torch.arange(s, device=DEVICE) * p).view(1, s, 1)
-        for i, row in enumerate(rows.tolist()):
-            pid = int(patch_id[row])
-            if pid < 0:
-                mask[0, i, ::spec.special_stride] = True
-                continue
-            if spec.mode == "token":
-                members = torch.tensor([pid], device=DEVICE)
-            else:
-                block = min(spec.block, p)
-                first = pid // p * p + (pid % p) // block * block
-                members = torch.arange(first, min(first + block, pid // p * p + p), device=DEVICE)
-            mask[0, i, patch_pos[(local_index[0, members].long() + frame_base).flatten()]] = True
-            if spec.keep_special:
-                mask[0, i, layout.special_index(DEVICE)] = True
-    else:
-        raise TypeError(spec)
-    return mask
-
-
 def oracle(spec, layout: TokenLayout, rows, q, k, v, local_index=None) -> torch.Tensor:
-    """``[H, R, D]`` float64 attention output of the sampled rows."""
-    heads, d = q.shape[1], q.shape[-1]
-    out = torch.empty(heads, rows.numel(), d, dtype=torch.float64, device=DEVICE)
-    if isinstance(spec, BroadcastAnchor):
-        a0, a1 = layout.frame_range(layout.anchor_frame)
-        t = layout.tokens_per_frame
-        for h in range(heads):
-            attn = ((q[0, h, a0:a1].double() @ k[0, h, a0:a1].double().T) * d ** -0.5).softmax(-1)  # [T, T]
-            frame_start = rows // t * t
-            weights = attn[rows % t]  # [R, T]
-            gathered = v[0, h][frame_start[:, None] + torch.arange(t, device=DEVICE)].double()  # [R, T, D]
-            out[h] = torch.einsum("rt,rtd->rd", weights, gathered)
-        return out
-    mask = allowed_keys(spec, layout, rows, q, k, local_index)
-    for h in range(heads):
-        scores = (q[0, h, rows].double() @ k[0, h].double().T) * d ** -0.5
-        scores = scores.masked_fill(~mask[min(h, mask.shape[0] - 1)], float("-inf"))
-        out[h] = scores.softmax(-1) @ v[0, h].double()
-    return out
+    """``[H, R, D]`` float64 attention output of the sampled rows, by the kinds' definitions
+    (:mod:`saf3r_kernels.oracle`, which shares no index code with the kernels; ``local_index``: the per-frame Top-K
+    index the fast path used, for dino_topk). One head at a time, to hold one ``[R, N]`` float64 score block."""
+    return torch.cat([kind_oracle.attention(spec, layout, q[:, h:h + 1], k[:, h:h + 1], v[:, h:h + 1], rows,
+                                            local_index)[0] for h in range(q.shape[1])])
 
 
 def rel_err(out_rows: torch.Tensor, ref: torch.Tensor) -> float:
@@ -292,7 +237,7 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
     layout = layout_for(frames)
     q, k, v = (planted_qkv if inputs == "planted" else random_qkv)(layout, heads, gen)
     ctx = KernelContext(layout)
-    fn = fast.FAST_KERNELS[spec.kind]
+    fn = lookup(spec.kind).fast
     if isinstance(spec, DinoTopK):
         fn = lambda *args: fast.dino_topk(*args, tile=tile)  # noqa: E731
     row = {"kind": name, "spec": spec.label, "inputs": inputs, "frames": frames, "tokens": layout.num_tokens,
