@@ -2,18 +2,28 @@
 kind come from the kernel-kind table (:mod:`saf3r_kernels.kinds`), so both displays share one palette."""
 from __future__ import annotations
 
-from saf3r_kernels.kinds import KINDS, UNKNOWN_COLOUR
+
+def _entry(kind: str):
+    # Imported on first draw, not with this module: the CLI's parser imports it and must not import torch.
+    from saf3r_kernels.kinds import KINDS
+
+    return KINDS.get(kind)
 
 
 def kind_code(kind: str) -> str:
     """Short code of ``kind`` for layer × head tables (the kind name for kinds the table does not know)."""
-    return KINDS[kind].code if kind in KINDS else kind
+    entry = _entry(kind)
+    return entry.code if entry else kind
 
 
 def kind_colour(kind: str) -> str:
-    return KINDS[kind].colour if kind in KINDS else UNKNOWN_COLOUR
+    from saf3r_kernels.kinds import UNKNOWN_COLOUR
+
+    entry = _entry(kind)
+    return entry.colour if entry else UNKNOWN_COLOUR
 
 
 def kind_is_dark(kind: str) -> bool:
     """The kind's colour takes white labels."""
-    return kind in KINDS and KINDS[kind].dark
+    entry = _entry(kind)
+    return bool(entry and entry.dark)

@@ -12,8 +12,9 @@ from typing import Callable
 
 import torch
 
+from . import reference
 from .context import KernelContext
-from .specs import KernelSpec
+from .specs import AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelSpec, OwnFrame, QProbeTopK, Skip, Stride
 
 KernelFn = Callable[[KernelSpec, torch.Tensor, torch.Tensor, torch.Tensor, KernelContext], torch.Tensor]
 """``fn(spec, q, k, v, ctx) -> out`` on one head group ``[B, Hg, N, D]``, output in v's dtype."""
@@ -86,26 +87,17 @@ def bytes_per_head(kind: str, fn: KernelFn, batch: int, num_tokens: int, head_di
     """Working memory one head of a call of ``fn`` (the implementation the dispatcher chose for ``kind``) holds,
     for callers that size head chunks (the profiler): a fast path O(N·D) (output and its fp32 error); the reference
     of a per-query kind an fp32 score block of one query chunk, which bounds every reference."""
-    from .reference import QUERY_CHUNK
-
     if fn is not lookup(kind).reference:
         return 3 * 4 * batch * num_tokens * head_dim
-    return 2 * 4 * batch * min(num_tokens, QUERY_CHUNK) * num_tokens
+    return 2 * 4 * batch * min(num_tokens, reference.QUERY_CHUNK) * num_tokens
 
 
-def _register_builtins() -> None:
-    from . import reference as r
-    from .specs import AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride
-
-    # Codes and a categorical palette (seaborn "deep"); skip is white: nothing is computed.
-    register_kind(Dense, r.dense, code="dense", colour="#4d4d4d", dark=True)
-    register_kind(Skip, r.skip, code="skip", colour="#ffffff")
-    register_kind(Stride, r.shared_keys, code="S", colour="#4c72b0", dark=True)
-    register_kind(QProbeTopK, r.qprobe_topk, code="Q", colour="#55a868")
-    register_kind(DinoTopK, r.dino_topk, code="D", colour="#c44e52", dark=True)
-    register_kind(AnchorFrame, r.shared_keys, code="anchor", colour="#8172b2", dark=True)
-    register_kind(OwnFrame, r.own_frame, code="frame", colour="#ccb974")
-    register_kind(BroadcastAnchor, r.broadcast_anchor, code="bcast", colour="#64b5cd")
-
-
-_register_builtins()
+# The built-in kinds. Codes and a categorical palette (seaborn "deep"); skip is white: nothing is computed.
+register_kind(Dense, reference.dense, code="dense", colour="#4d4d4d", dark=True)
+register_kind(Skip, reference.skip, code="skip", colour="#ffffff")
+register_kind(Stride, reference.shared_keys, code="S", colour="#4c72b0", dark=True)
+register_kind(QProbeTopK, reference.qprobe_topk, code="Q", colour="#55a868")
+register_kind(DinoTopK, reference.dino_topk, code="D", colour="#c44e52", dark=True)
+register_kind(AnchorFrame, reference.shared_keys, code="anchor", colour="#8172b2", dark=True)
+register_kind(OwnFrame, reference.own_frame, code="frame", colour="#ccb974")
+register_kind(BroadcastAnchor, reference.broadcast_anchor, code="bcast", colour="#64b5cd")

@@ -239,9 +239,10 @@ def tempered(spec, q, k, v, ctx):
 
 @pytest.fixture
 def restore_kinds():
-    saved = dict(KINDS)
+    saved = set(KINDS)
     yield
-    KINDS.clear(), KINDS.update(saved)
+    for name in set(KINDS) - saved:  # only the test's own kinds: entries the test did not add stay as they are now
+        del KINDS[name]
 
 
 def test_plugin_kernel_kind(restore_kinds):
