@@ -105,21 +105,27 @@ def attention(spec: KernelSpec, layout: TokenLayout, q: torch.Tensor, k: torch.T
               dtype: torch.dtype = torch.float64) -> torch.Tensor:
     """``[B, H, R, D]`` output of the query rows ``rows`` (default: all) of ``spec`` on ``q, k, v [B, H, N, D]``,
     in float64 (the oracle) or as the ``dtype`` baseline (see the module docstring); returned in ``dtype``."""
-    n, d = layout.num_tokens, q.shape[-1]
-    rows = torch.arange(n, device=q.device) if rows is None else rows
-    wide = torch.float64 if dtype == torch.float64 else torch.float32
+    rows = torch.arange(layout.num_tokens, device=q.device) if rows is None else rows
     if isinstance(spec, Skip):
-        return torch.zeros(*q.shape[:2], rows.numel(), d, dtype=dtype, device=q.device)
+        return torch.zeros(*q.shape[:2], rows.numel(), q.shape[-1], dtype=dtype, device=q.device)
     if isinstance(spec, BroadcastAnchor):
-        return _broadcast_anchor(layout, q, k, v, rows, dtype, wide)
-    allowed = allowed_keys(spec, layout, q, k, rows, local_index)
-    scores = _matmul(q[:, :, rows], k.transpose(-1, -2), dtype).to(wide) * d ** -0.5
+        return _broadcast_anchor(layout, q, k, v, rows, dtype)
+    return masked_attention(q[:, :, rows], k, v, allowed_keys(spec, layout, q, k, rows, local_index), dtype)
+
+
+def masked_attention(q_rows: torch.Tensor, k: torch.Tensor, v: torch.Tensor, allowed: torch.Tensor,
+                     dtype: torch.dtype = torch.float64) -> torch.Tensor:
+    """Softmax attention of ``q_rows [B, H, R, D]`` over the keys ``allowed [B, H, R, N]`` (size-1 dimensions
+    broadcast), in float64 or as the ``dtype`` baseline (q·kᵀ and p·v in ``dtype``, softmax in fp32)."""
+    wide = torch.float64 if dtype == torch.float64 else torch.float32
+    scores = _matmul(q_rows, k.transpose(-1, -2), dtype).to(wide) * q_rows.shape[-1] ** -0.5
     p = scores.masked_fill(~allowed, float("-inf")).softmax(dim=-1)
     return _matmul(p, v, dtype)
 
 
-def _broadcast_anchor(layout, q, k, v, rows, dtype, wide):
+def _broadcast_anchor(layout, q, k, v, rows, dtype):
     """O_f = A·V_f with A = softmax(q_a k_aᵀ) of the anchor frame; frame rows only, global rows attend all keys."""
+    wide = torch.float64 if dtype == torch.float64 else torch.float32
     d, t = q.shape[-1], layout.tokens_per_frame
     a0, a1 = layout.frame_range(layout.anchor_frame)
     attn = (_matmul(q[:, :, a0:a1], k[:, :, a0:a1].transpose(-1, -2), dtype).to(wide) * d ** -0.5).softmax(-1)

@@ -41,10 +41,6 @@ def _qkv(layout, batch=2, heads=3, dim=16, dtype=torch.float32, seed=0):
     return [torch.randn(batch, heads, layout.num_tokens, dim, generator=gen).to(dtype) for _ in range(3)]
 
 
-def _rel_err(out, ref):
-    return ((out.float() - ref.float()).norm() / ref.float().norm().clamp(min=1e-30)).item()
-
-
 def _two_x(spec, layout, q, k, v, out, local_index=None):
     """``(error, baseline error)`` of ``out`` against the float64 oracle; the baseline is the oracle's computation
     in q's dtype (q·k and p·v in that dtype, softmax in fp32)."""
@@ -161,15 +157,6 @@ def _dino_case(spec, layout, dtype, tile=16, heads=2, features=None):
     return _two_x(spec, layout, q, k, v, out, local_index=fast.dino_local_index(spec, q, k, ctx))
 
 
-def _attention_oracle(q, k, v, allowed, dtype):
-    """Masked attention ``allowed [B, Nq, N]`` with q·k and p·v in ``dtype`` and softmax in fp32 (how the kernels
-    round), or entirely in float64 when ``dtype`` is float64: the oracle."""
-    wide = torch.float64 if dtype == torch.float64 else torch.float32
-    scores = (q.to(dtype) @ k.to(dtype).transpose(-1, -2)).to(wide) * q.shape[-1] ** -0.5
-    p = scores.masked_fill(~allowed[:, None], float("-inf")).softmax(dim=-1)
-    return (p.to(dtype) @ v.to(dtype)).to(dtype)
-
-
 def _query_attention_case(layout, dtype, topk, with_extra):
     """``(kernel error, same-dtype baseline error)`` against the float64 oracle for token-mode attention over a
     given per-frame index (random distinct keys per query and frame), patch rows only."""
@@ -188,9 +175,9 @@ def _query_attention_case(layout, dtype, topk, with_extra):
     allowed = torch.zeros(2, s * p, layout.num_tokens, dtype=torch.bool).scatter_(2, keys, True)
     allowed[:, :, extra] = True
     qp = q[:, :, patch]
-    oracle = _attention_oracle(qp.double(), k.double(), v.double(), allowed, torch.float64)
-    baseline = _attention_oracle(qp, k, v, allowed, dtype)
-    return _rel_err(out[:, :, patch].double(), oracle), _rel_err(baseline.double(), oracle)
+    exact = oracle.masked_attention(qp.double(), k.double(), v.double(), allowed[:, None])
+    baseline = oracle.masked_attention(qp, k, v, allowed[:, None], dtype)
+    return oracle.relative_error(out[:, :, patch], exact), oracle.relative_error(baseline, exact)
 
 
 def _topk_case(channels, dtype):
