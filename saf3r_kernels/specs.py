@@ -14,34 +14,30 @@ from typing import Any, ClassVar
 
 from .layout import TokenLayout
 
-KINDS: dict[str, type["KernelSpec"]] = {}
-
-
-def register_kind(cls: type["KernelSpec"]) -> type["KernelSpec"]:
-    """Class decorator: make a spec class known by its ``kind`` name (used by profiles)."""
-    if cls.kind in KINDS and KINDS[cls.kind] is not cls:
-        raise ValueError(f"kernel kind {cls.kind!r} is already registered by {KINDS[cls.kind].__module__}")
-    KINDS[cls.kind] = cls
-    return cls
-
-
 @dataclass(frozen=True)
 class KernelSpec:
     """Base class of the kernel specs: one sparse-attention kind with its parameters, for one head.
 
     A kernel maps a head's ``q, k, v`` ``[B, H, N, D]`` (``N = layout.num_tokens``) to its output ``[B, H, N, D]``.
     Subclasses are frozen dataclasses whose fields are the kind's parameters (int, bool, str or float, checked by
-    :func:`spec_from_dict`); they set :attr:`kind`, implement :meth:`flops`, and are made known with
-    :func:`register_kind` (plugins: the ``saf3r_register_kernels`` hook, with a reference implementation).
+    :func:`spec_from_dict`); they set :attr:`kind`, implement :meth:`flops`, and are usable in profiles once their
+    class is in the kind table (:func:`saf3r_kernels.kinds.register_kind`; plugins: the ``saf3r_register_kernels``
+    hook, with a reference implementation and optionally a fast path).
 
     Attributes:
         kind: the kind's name in profiles, e.g. ``"stride"`` (a class attribute).
-        needs_dino_index: True for kinds that read the per-input index built from DINO features (a class
-            attribute).
+        needs_dino_index: the kind reads a per-input index cached in the :class:`KernelContext` (a class
+            attribute): the patch keeps that index alive up to the last layer that reads it, and runs those
+            layers' heads in chunks to make room for it.
     """
 
     kind: ClassVar[str]
     needs_dino_index: ClassVar[bool] = False
+
+    @property
+    def needs_dino_features(self) -> bool:
+        """The kernel reads ``ctx.dino_features``, so the patch must install the adapter's DINO tap."""
+        return False
 
     def flops(self, layout: TokenLayout, head_dim: int) -> float:
         """Multiply-adds (×2) of QKᵀ and PV for one head and one batch element on ``layout``; dense attention
@@ -81,41 +77,6 @@ def _default(cls, name):
     return f.default  # dataclasses.MISSING for required parameters, which therefore always show
 
 
-_PARAM_TYPES = {"int": (int,), "bool": (bool,), "str": (str,), "float": (float, int)}
-"""Parameter annotations ``spec_from_dict`` checks, and the value types each accepts (an int is a valid float)."""
-
-
-def spec_from_dict(data: dict[str, Any], where: str = "kernel") -> KernelSpec:
-    """Build a spec from ``{"kind": ..., <params>}``; errors name ``where`` and the offending key."""
-    if not isinstance(data, dict) or "kind" not in data:
-        raise ValueError(f"{where}: expected a mapping with a 'kind' key, got {data!r}")
-    kind = data["kind"]
-    if kind not in KINDS:
-        raise ValueError(f"{where}: unknown kernel kind {kind!r} (known: {', '.join(sorted(KINDS))})")
-    cls = KINDS[kind]
-    fields = {f.name: f for f in dataclasses.fields(cls)}
-    params = {k: v for k, v in data.items() if k != "kind"}
-    for key, value in params.items():
-        if key not in fields:
-            raise ValueError(f"{where}: unknown parameter {key!r} for kind {kind!r} (known: {', '.join(fields) or 'none'})")
-        field = fields[key]
-        # Annotations are strings under `from __future__ import annotations`, classes otherwise (plugin kinds).
-        type_name = field.type if isinstance(field.type, str) else getattr(field.type, "__name__", "")
-        if type_name not in _PARAM_TYPES:
-            continue  # an annotation not checked here; the spec's __post_init__ may check the value
-        expected = _PARAM_TYPES[type_name]
-        type_ok = isinstance(value, expected) and not (isinstance(value, bool) and bool not in expected)
-        if not type_ok and not (value is None and field.default is None):
-            raise ValueError(f"{where}.{key}: expected {type_name}, got {value!r}")
-    missing = [name for name, f in fields.items() if f.default is dataclasses.MISSING and name not in params]
-    if missing:
-        raise ValueError(f"{where}: kind {kind!r} needs parameter(s) {', '.join(missing)}")
-    try:
-        return cls(**params)
-    except ValueError as exc:
-        raise ValueError(f"{where}: {exc}") from None
-
-
 def _check_positive(kind: str, **values):
     for name, value in values.items():
         if value is not None and value < 1:
@@ -126,7 +87,6 @@ def _dense_flops(num_queries: float, num_keys: float, head_dim: int) -> float:
     return 4.0 * num_queries * num_keys * head_dim
 
 
-@register_kind
 @dataclass(frozen=True)
 class Dense(KernelSpec):
     """Every query attends every key (the model's own attention)."""
@@ -137,7 +97,6 @@ class Dense(KernelSpec):
         return _dense_flops(layout.num_tokens, layout.num_tokens, head_dim)
 
 
-@register_kind
 @dataclass(frozen=True)
 class Skip(KernelSpec):
     """The head contributes zeros (its attention output is dropped before the output projection)."""
@@ -164,7 +123,6 @@ class _SharedKeys(KernelSpec):
         return _dense_flops(layout.num_tokens, self.num_keys(layout), head_dim)
 
 
-@register_kind
 @dataclass(frozen=True)
 class Stride(_SharedKeys):
     """Keys ``offset, offset+stride, ...`` of the whole sequence, plus special tokens / anchor frame if kept."""
@@ -184,7 +142,6 @@ class Stride(_SharedKeys):
         return min(layout.num_tokens, math.ceil((layout.num_tokens - self.offset) / self.stride) + self.num_extra_keys(layout))
 
 
-@register_kind
 @dataclass(frozen=True)
 class QProbeTopK(_SharedKeys):
     """Score keys by q̄·k (q̄ = mean query, i.e. the column mean of QKᵀ); every query attends the top keys.
@@ -216,7 +173,6 @@ class QProbeTopK(_SharedKeys):
         return super().flops(layout, head_dim) + scoring
 
 
-@register_kind
 @dataclass(frozen=True)
 class AnchorFrame(KernelSpec):
     """All queries attend the anchor frame's tokens (plus every special token if ``keep_special``)."""
@@ -232,7 +188,6 @@ class AnchorFrame(KernelSpec):
         return _dense_flops(layout.num_tokens, self.num_keys(layout), head_dim)
 
 
-@register_kind
 @dataclass(frozen=True)
 class OwnFrame(KernelSpec):
     """Frame-local attention: each frame's queries attend their own frame (and the global tokens, if any);
@@ -247,7 +202,6 @@ class OwnFrame(KernelSpec):
         )
 
 
-@register_kind
 @dataclass(frozen=True)
 class BroadcastAnchor(KernelSpec):
     """The anchor frame's own attention map A = softmax(q_a k_aᵀ) (T×T) is applied to every frame: O_f = A·V_f.
@@ -262,7 +216,6 @@ class BroadcastAnchor(KernelSpec):
                 + _dense_flops(layout.global_tokens, layout.num_tokens, head_dim))
 
 
-@register_kind
 @dataclass(frozen=True)
 class DinoTopK(KernelSpec):
     """Correspondence attention: each patch query attends, in every frame, the ``topk`` tokens most similar to it.
@@ -290,6 +243,10 @@ class DinoTopK(KernelSpec):
             raise ValueError(f"dino_topk: mode must be 'token' or 'block', got {self.mode!r}")
         if self.source not in ("dino", "qk"):
             raise ValueError(f"dino_topk: source must be 'dino' or 'qk', got {self.source!r}")
+
+    @property
+    def needs_dino_features(self) -> bool:
+        return self.source == "dino"
 
     def keys_per_patch_query(self, layout: TokenLayout) -> int:
         """Keys per patch query; for ``mode="block"`` the worst case (no overlap inside a block)."""
