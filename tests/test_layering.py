@@ -79,3 +79,11 @@ def test_the_core_imports_no_wing_built_on_it(wing):
     core = {m: deps for m, deps in graph.items() if m.startswith("saf3r_adapters.core")}
     offending = {m: sorted(d for d in deps if d.startswith(f"saf3r_adapters.{wing}")) for m, deps in core.items()}
     assert not any(offending.values()), {m: d for m, d in offending.items() if d}
+
+
+def test_profiling_reads_no_evaluation_module():
+    """Calibration scenes share the scene-layout rules with evaluation through the kit, not through its readers."""
+    graph = project_imports()
+    offending = {m: sorted(d for d in deps if d.startswith("saf3r_adapters.evaluation"))
+                 for m, deps in graph.items() if m.startswith("saf3r_adapters.profiling")}
+    assert not any(offending.values()), {m: d for m, d in offending.items() if d}

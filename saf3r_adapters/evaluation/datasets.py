@@ -15,20 +15,13 @@ import numpy as np
 from saf3r_adapters.evaluation import metrics as M
 from saf3r_adapters.core.errors import Saf3rError
 from saf3r_adapters.kit.prediction import Prediction, invert_rigid, unproject_depth
+from saf3r_adapters.kit.scenes import (ETH3D_FILTER_KEYS, ETH3D_SCENES, parse_colmap_cameras, parse_colmap_images,
+                                       uniform_frame_indices)
 
 DATASETS = ("7scenes", "eth3d", "co3d", "scannet")
 
 # DA3-Bench constants (depth_anything_3/utils/constants.py)
 SEVENSCENES_SCENES = ("chess", "fire", "heads", "office", "pumpkin", "redkitchen", "stairs")
-ETH3D_SCENES = ("courtyard", "electro", "kicker", "pipes", "relief", "delivery_area", "facade", "office",
-                "playground", "relief_2", "terrains")
-ETH3D_FILTER_KEYS = {
-    "delivery_area": ["711.JPG", "712.JPG", "713.JPG", "714.JPG"],
-    "electro": ["9289.JPG", "9290.JPG", "9291.JPG", "9292.JPG", "9293.JPG", "9298.JPG"],
-    "playground": ["587.JPG", "588.JPG", "589.JPG", "590.JPG", "591.JPG", "592.JPG"],
-    "relief": [f"{i}.JPG" for i in range(427, 439)],
-    "relief_2": [f"{i}.JPG" for i in range(458, 469)],
-}
 SEVENSCENES_INTRINSICS = np.array([[585.0, 0, 320.0], [0, 585.0, 240.0], [0, 0, 1]])
 
 
@@ -101,17 +94,6 @@ def load_scenes(dataset: str, root: str | Path, scenes: list[str] | None = None,
         raise Saf3rError(f"no {dataset} scene{wanted} found under {root}; expected the layout: "
                          f"{_LAYOUT_HINT[dataset]}")
     return [_subsample(scene, max_frames) for scene in found]
-
-
-def uniform_frame_indices(num_frames: int, max_frames: int | None) -> list[int]:
-    """The frames a scene of ``num_frames`` keeps under SAF3R's ``sample_mode: uniform``: all of them if there are
-    at most ``max_frames``, else ``np.linspace(0, num_frames - 1, max_frames).astype(int)`` (first and last kept,
-    positions rounded down). The one frame-sampling rule of saf3r: evaluation scenes and calibration scenes use it."""
-    if max_frames is None or num_frames <= max_frames:
-        return list(range(num_frames))
-    if max_frames < 1:
-        raise Saf3rError(f"max frame count must be >= 1, got {max_frames}")
-    return np.linspace(0, num_frames - 1, max_frames).astype(int).tolist()
 
 
 def _subsample(scene: Scene, max_frames: int) -> Scene:
@@ -195,32 +177,6 @@ def _eth3d_mask(root: Path, scene: str, image: Path, size: tuple[int, int]) -> n
     depth = np.fromfile(depth_path, dtype=np.float32).reshape(h, w) if depth_path.exists() else np.ones((h, w))
     invalid = np.asarray(Image.open(mask_path).convert("L")) == 1 if mask_path.exists() else np.zeros((h, w), bool)
     return ~invalid & (depth != 0) & np.isfinite(depth)
-
-
-def parse_colmap_cameras(path: Path) -> dict[str, tuple[tuple[float, float, float, float], tuple[int, int]]]:
-    """COLMAP ``cameras.txt`` → ``{camera_id: ((fx, fy, cx, cy), (width, height))}``, reading params 0–3 as
-    fx, fy, cx, cy as DA3-Bench does (right for PINHOLE, OPENCV and the THIN_PRISM_FISHEYE of ETH3D's jpg
-    calibration)."""
-    cameras = {}
-    for line in path.read_text().splitlines():
-        parts = line.split()
-        if not parts or parts[0].startswith("#") or len(parts) < 8:
-            continue
-        cameras[parts[0]] = (tuple(float(p) for p in parts[4:8]), (int(float(parts[2])), int(float(parts[3]))))
-    return cameras
-
-
-def parse_colmap_images(path: Path) -> dict[str, tuple[list[float], list[float], str]]:
-    """COLMAP ``images.txt`` → ``{name: (qvec wxyz, tvec, camera_id)}`` in file order; each image is two lines
-    (pose, then 2D points, possibly empty)."""
-    lines = [line for line in path.read_text().splitlines() if not line.startswith("#")]
-    images = {}
-    for pose_line in lines[::2]:
-        parts = pose_line.split()
-        if len(parts) < 10:
-            continue
-        images[parts[9]] = ([float(p) for p in parts[1:5]], [float(p) for p in parts[5:8]], parts[8])
-    return images
 
 
 def quat_wxyz_to_matrix(q: list[float]) -> np.ndarray:

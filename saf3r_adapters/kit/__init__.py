@@ -1,1 +1,2 @@
-"""The adapter kit: attention forwards, imaging, weights and the Hub, predictions, image files."""
+"""The adapter kit: attention forwards, imaging, weights and the Hub, the HubAdapter base, predictions, image files,
+scene layouts that calibration and evaluation share."""

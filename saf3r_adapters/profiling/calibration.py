@@ -21,9 +21,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Sequence
 
-from saf3r_adapters.evaluation.datasets import ETH3D_FILTER_KEYS, ETH3D_SCENES, parse_colmap_images, uniform_frame_indices
 from saf3r_adapters.core.errors import Saf3rError
 from saf3r_adapters.kit.image_files import IMAGE_SUFFIXES, images_in_folder
+from saf3r_adapters.kit.scenes import ETH3D_FILTER_KEYS, ETH3D_SCENES, parse_colmap_images, uniform_frame_indices
 
 ETH3D_POSES = Path("dslr_calibration_jpg") / "images.txt"
 
