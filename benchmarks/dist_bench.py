@@ -268,6 +268,7 @@ def main(argv=None) -> int:
                         results["meta"]["total_s"] = time.perf_counter() - started
                         args.out.write_text(json.dumps(results, indent=1))
         log(f"dist_bench: done in {time.perf_counter() - started:.0f} s -> {args.out}")
+        dist.barrier()  # no rank tears its process group down while another still has collectives in flight
     finally:
         dist.destroy_process_group()
     return 0
