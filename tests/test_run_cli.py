@@ -312,3 +312,61 @@ def test_eval_prints_dense_and_profile_and_writes_json(rendered, tmp_path, capsy
         assert list(record["scenes"][run]) == ["chess"]
     assert record["mean"]["uniform:stride,stride=2"]["sparsity"] > 0.1 and record["mean"]["dense"]["sparsity"] == 0
     assert record["frames"] == 4
+
+
+# ---- one run session ------------------------------------------------------------------------------------------------
+def counted(monkeypatch, owner, name: str) -> list:
+    """Replace ``owner.name`` by a wrapper that records each call; the returned list grows by one per call."""
+    calls, original = [], getattr(owner, name)
+
+    def wrapper(*args, **kwargs):
+        calls.append(args)
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr(owner, name, wrapper)
+    return calls
+
+
+@pytest.mark.parametrize("profile, building_reads", [("da3-small-stride-0.85", 0), ("uniform:stride,stride=4", 1)])
+def test_run_checks_its_profile_once_and_reads_the_sites_once_per_patch(profile, building_reads, kitchen, tmp_path,
+                                                                          monkeypatch, capsys):
+    """``building_reads``: core's uniform_profile reads the sites to build a uniform profile (a YAML one does not)."""
+    needs_da3()
+    from saf3r_adapters.cli.commands import run as run_command
+    from saf3r_adapters.core.patching import PatchHandle
+    from saf3r_adapters.core.profile import Profile
+    from saf3r_adapters.core.registry import get_registry
+
+    sorted(kitchen.iterdir())[-1].unlink()  # 2 images
+    checks = counted(monkeypatch, Profile, "check_model")
+    reads = counted(monkeypatch, type(get_registry().adapter_for_model_name("da3-small")), "global_sites")
+    patches = counted(monkeypatch, PatchHandle, "__init__")
+    monkeypatch.setattr(run_command, "shows_progress", lambda args: True)  # the progress bars hook the sites too
+    code, stdout, _ = run_cli(capsys, "run", "--model", "da3-small", "--images", str(kitchen), "--weights", "random",
+                              "--profile", profile, "--out", str(tmp_path / "out"), "--process-res", "70",
+                              "--device", "cpu", "--compare-dense", "--quiet")
+    assert code == 0 and "sparse vs dense" in stdout
+    assert len(patches) == 1  # the sparse run; the dense one runs the unpatched model
+    assert len(checks) == 1
+    assert len(reads) == len(patches) + building_reads
+
+
+def test_eval_and_demo_run_through_one_run_session(rendered, tmp_path, monkeypatch, capsys):
+    needs_da3()
+    from saf3r_adapters.running import inference
+    from saf3r_adapters.running.session import RunSession
+
+    loads = counted(monkeypatch, RunSession, "load")
+    session_runs = counted(monkeypatch, RunSession, "run")
+    model_runs = counted(monkeypatch, inference, "run_model")
+    write_sevenscenes(tmp_path / "data", rendered)
+    code, _, _ = run_cli(capsys, "eval", "--model", "da3-small", "--weights", "random", "--dataset", "7scenes",
+                         "--root", str(tmp_path / "data"), "--frames", "3", "--profile", "uniform:stride,stride=2",
+                         "--resolution", "70", "--gt-samples", "1000", "--out", str(tmp_path / "eval.json"),
+                         "--quiet", "--device", "cpu")
+    assert code == 0
+    assert (len(loads), len(session_runs), len(model_runs)) == (1, 2, 2)  # dense and sparse on the one scene
+    code, _, _ = run_cli(capsys, "demo", "--out", str(tmp_path / "demo"), "--device", "cpu", "--weights", "random",
+                         "--views", "3", "--height", "56", "--width", "70", "--quiet")
+    assert code == 0
+    assert (len(loads), len(session_runs), len(model_runs)) == (2, 4, 4)

@@ -1,6 +1,8 @@
-"""Running a model on image files, patched or not: what ``saf3r run``, ``saf3r eval`` and ``saf3r demo`` share.
+"""The steps of running a model on image files, patched or not: inputs, device and dtype, the model and its
+profile, the timed forward. :class:`~saf3r_adapters.running.session.RunSession` chains them once for ``saf3r run``,
+``eval``, ``demo`` and ``profile``.
 
-    adapter, model = load_model("da3-small", "random", "cpu")
+    adapter, model, weights = load_model("da3-small", "random", resolve_device("cpu"))
     inputs = adapter.preprocess(model, list_images("photos/"), None)
     profile = resolve_profile("uniform:stride,stride=4", model, adapter)
     result = run_model(adapter, model, inputs, profile)
@@ -22,11 +24,11 @@ from torch import nn
 
 from saf3r_kernels import TokenLayout
 
-from saf3r_adapters.core.adapter import Adapter
+from saf3r_adapters.core.adapter import Adapter, AttnSite
 from saf3r_adapters.core.errors import Saf3rError
 from saf3r_adapters.kit.image_files import IMAGE_SUFFIXES, images_in_folder
 from saf3r_adapters.core.loading import load_profile, uniform_profile
-from saf3r_adapters.core.patching import patch
+from saf3r_adapters.core.patching import PatchHandle, patch
 from saf3r_adapters.kit.prediction import Prediction
 from saf3r_adapters.core.profile import Profile
 from saf3r_adapters.core.registry import get_registry
@@ -129,9 +131,17 @@ def load_model(model_name: str, weights: str | None, device: torch.device,
 
 
 def resolve_profile(spec: str, model: nn.Module, adapter: Adapter) -> Profile:
-    """A profile checked against ``model``, from ``spec``: ``dense``; ``uniform:KIND[,param=value...]`` (e.g.
-    ``uniform:stride,stride=4``: every head the same kernel); a built-in profile name; a YAML / original-SAF3R JSON
-    path; or an ``hf://`` URL. A profile for another model raises :class:`Saf3rError`."""
+    """The profile ``spec`` names (:func:`profile_from_spec`), checked against ``model``: a profile for another model
+    raises :class:`Saf3rError`."""
+    profile = profile_from_spec(spec, model, adapter)
+    profile.check_model(adapter, adapter.global_sites(model), adapter.model_identity(model))
+    return profile
+
+
+def profile_from_spec(spec: str, model: nn.Module, adapter: Adapter) -> Profile:
+    """The profile ``spec`` names, not yet checked against ``model`` (:func:`patch` checks what it applies):
+    ``dense``; ``uniform:KIND[,param=value...]`` (e.g. ``uniform:stride,stride=4``: every head the same kernel); a
+    built-in profile name; a YAML / original-SAF3R JSON path; or an ``hf://`` URL."""
     if spec.startswith(UNIFORM_PREFIX):
         kind, *params = spec[len(UNIFORM_PREFIX):].split(",")
         values = {}
@@ -140,11 +150,8 @@ def resolve_profile(spec: str, model: nn.Module, adapter: Adapter) -> Profile:
             if not sep or not key:
                 raise Saf3rError(f"profile {spec!r}: expected uniform:KIND,param=value,..., got {item!r}")
             values[key.strip()] = _parse_value(value.strip())
-        profile = uniform_profile(model, kind.strip(), adapter=adapter, **values)
-    else:
-        profile = load_profile(spec, model)
-    profile.check_model(adapter, adapter.global_sites(model), adapter.model_identity(model))
-    return profile
+        return uniform_profile(model, kind.strip(), adapter=adapter, **values)
+    return load_profile(spec, model)
 
 
 def _parse_value(text: str) -> Any:
@@ -235,14 +242,13 @@ def _to_device(value, device: torch.device):
 
 
 @contextmanager
-def _layer_progress(adapter: Adapter, model: nn.Module, label: str, enabled: bool) -> Iterator[None]:
-    """A progress bar on stderr advancing once per global-attention layer of the forward."""
+def _layer_progress(sites: list[AttnSite], label: str, enabled: bool) -> Iterator[None]:
+    """A progress bar on stderr advancing once per global-attention layer (``sites``) of the forward."""
     if not enabled:
         yield
         return
     from tqdm.auto import tqdm
 
-    sites = adapter.global_sites(model)
     bar = tqdm(total=len(sites), desc=label, unit="global layer", file=sys.stderr, leave=False)
     hooks = [site.module.register_forward_hook(lambda *_: bar.update(1)) for site in sites]
     try:
@@ -275,7 +281,8 @@ def speedup_line(dense: RunStats, sparse: RunStats) -> str:
 
 def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], profile: Profile | None,
               dtype: torch.dtype = torch.float32, label: str | None = None, progress: bool = False,
-              backend: str = "auto", warmup: int = 0, parallel=None) -> RunResult:
+              backend: str = "auto", warmup: int = 0, parallel=None, patched: PatchHandle | None = None,
+              sites: list[AttnSite] | None = None) -> RunResult:
     """The timed forward of ``model`` on ``inputs`` (from :meth:`Adapter.preprocess`), after ``warmup`` untimed
     ones, patched with ``profile`` (None: the unpatched upstream model), under autocast to ``dtype`` unless fp32,
     in inference mode.
@@ -285,9 +292,15 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
 
     ``parallel`` (a :class:`~saf3r_adapters.running.parallel.HeadParallel`): run head-parallel over its process group; the
     unpatched model cannot, so ``profile=None`` then runs the all-dense profile (the same SDPA per head).
+
+    ``patched``: a live patch of ``model`` with ``profile`` to run under instead of patching here; it is left in
+    place (a :class:`~saf3r_adapters.running.session.RunSession` keeps its patch across runs). ``sites``: the
+    model's global sites where the caller has them, for the progress bar (else a patch's, else read here).
     """
     if warmup < 0:
         raise Saf3rError(f"warm-up runs must be >= 0, got {warmup}")
+    if patched is not None and patched.profile is not profile:
+        raise ValueError("run_model: `patched` must be a patch with `profile`")
     device = next(model.parameters()).device
     if parallel is not None and profile is None:
         from saf3r_adapters.core.loading import uniform_profile
@@ -297,8 +310,11 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
     label = label or ("dense (unpatched)" if profile is None else f"profile {profile.model}")
     args, kwargs = _to_device(inputs, device)
     layout: list[TokenLayout] = []
-    handle = (patch(model, profile, adapter=adapter, backend=backend, parallel=parallel)
-              if profile is not None else None)
+    if patched is not None:
+        handle = patched
+    else:
+        handle = (patch(model, profile, adapter=adapter, backend=backend, parallel=parallel)
+                  if profile is not None else None)
     layout_hook = None
     if handle is None:  # the patch records the layout itself; unpatched, ask the adapter from the same hook point
         layout_hook = adapter.layout_module(model).register_forward_pre_hook(
@@ -312,7 +328,9 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
             torch.cuda.synchronize(device)
             torch.cuda.reset_peak_memory_stats(device)
         start = time.perf_counter()
-        with torch.inference_mode(), autocast, _layer_progress(adapter, model, label, progress):
+        if progress and sites is None:
+            sites = handle.sites if handle is not None else adapter.global_sites(model)
+        with torch.inference_mode(), autocast, _layer_progress(sites, label, progress):
             outputs = model(*args, **kwargs)
         if device.type == "cuda":
             torch.cuda.synchronize(device)
@@ -322,7 +340,7 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
         head_share = handle.assignment.share() if parallel is not None else None
         prediction = adapter.predictions(model, outputs, (args, kwargs))
     finally:
-        if handle is not None:
+        if handle is not None and handle is not patched:
             handle.remove()
         if layout_hook is not None:
             layout_hook.remove()

@@ -66,61 +66,55 @@ def scene_metrics(pred, scene) -> dict[str, float]:
 
 def run(args) -> int:
     import json
-    import sys
     from pathlib import Path
 
-    from saf3r_adapters.running import inference as I
-    from saf3r_adapters.evaluation.demo_scene import render_demo_scene, write_scene
+    from saf3r_adapters.cli.common import announce_weights, deviation_parts, format_table, log, shows_progress
     from saf3r_adapters.core.errors import Saf3rError
-    from saf3r_adapters.running.exports import export_prediction
-    from saf3r_adapters.evaluation.metrics import prediction_deviation
-    from saf3r_adapters.running.outputs import output_folder
     from saf3r_adapters.core.registry import get_registry
+    from saf3r_adapters.evaluation.demo_scene import render_demo_scene, write_scene
+    from saf3r_adapters.running.exports import export_prediction
+    from saf3r_adapters.running.inference import describe_weights
+    from saf3r_adapters.running.outputs import output_folder
     from saf3r_adapters.running.report import write_report
-
-    from saf3r_adapters.cli.commands.eval import format_table
-    from saf3r_adapters.cli.commands.run import announce_weights, deviation_parts, log, seed_of
+    from saf3r_adapters.running.session import DenseComparison, RunSession
 
     if args.views < 3:
         raise Saf3rError(f"--views must be at least 3 (trajectory metrics need non-collinear cameras), "
                          f"got {args.views}")
     model_name = args.model or default_model()
     adapter = get_registry().adapter_for_model_name(model_name)  # an unknown model fails before anything is written
-    device = I.resolve_device(args.device)
     weights = args.weights or cached_weights(adapter.hub_ids.get(model_name)) or "random"
-    with output_folder(args.out, args.overwrite) as stage:
+    session = RunSession(model_name, weights, device=args.device, seed=args.seed)
+    with output_folder(args.out, args.overwrite) as stage, session:
         log(args, f"rendering {args.views} views of {args.width}x{args.height} pixels")
         scene = render_demo_scene(args.views, args.height, args.width)
         paths = write_scene(scene, stage / "scene")
-        log(args, f"building {model_name} on {device}")
-        seed = seed_of(args)
-        adapter, model, weights = I.load_model(model_name, weights, device, seed)
+        log(args, f"building {model_name} on {session.device}")
+        session.load()
+        weights, seed = session.weights, session.seed
         announce_weights(args, weights, seed)
-        profile = I.resolve_profile(args.profile, model, adapter)
+        profile = session.resolve_profile(args.profile)
         # the scene is rendered at the size it runs at, where the model's resolution setting can keep it
         resolution = None if adapter.resolution is None else adapter.resolution.for_image(args.height, args.width)
-        inputs = adapter.preprocess(model, paths, resolution)
-        dtype = I.resolve_dtype("auto", device)
-        progress = not args.quiet and sys.stderr.isatty()
+        inputs = session.preprocess(paths, resolution)
         results = {}
         for name, run_profile in (("dense", None), ("sparse", profile)):
             log(args, f"running {name}")
-            results[name] = I.run_model(adapter, model, inputs, run_profile, dtype, label=name, progress=progress,
-                                        warmup=I.default_warmup(device))
+            results[name] = session.run(inputs, run_profile, label=name, progress=shows_progress(args))
         names = [p.name for p in paths]
         for name, result in results.items():
             (stage / name).mkdir()
             export_prediction(stage / name, result.prediction, names, seed=seed)
-        dense, sparse = results["dense"], results["sparse"]
-        speedup_line = I.speedup_line(dense.stats, sparse.stats)
+        comparison = DenseComparison.of(results["sparse"], results["dense"])
+        dense, sparse = comparison.dense, comparison.sparse
         record = {
             "model": model_name, "weights": weights, "pretrained": weights != "random", "seed": seed,
             "profile": args.profile,
             "views": args.views, "image_size": [args.height, args.width],
             "vs_ground_truth": {name: scene_metrics(r.prediction, scene) for name, r in results.items()},
-            "sparse_vs_dense": prediction_deviation(sparse.prediction, dense.prediction),
+            "sparse_vs_dense": comparison.deviation,
             "runs": {name: r.stats.to_dict() for name, r in results.items()},
-            "speedup": I.speedup(dense.stats, sparse.stats), "speedup_measured": speedup_line,
+            "speedup": comparison.speedup, "speedup_measured": comparison.speedup_line,
         }
         (stage / "metrics.json").write_text(json.dumps(record, indent=1))
         profile.save(stage / "profile.yaml")
@@ -132,14 +126,14 @@ def run(args) -> int:
                      profile, scene.images, {"dense": dense.prediction.depth, "sparse": sparse.prediction.depth},
                      {"dense": dense.stats.seconds, "sparse": sparse.stats.seconds},
                      [f"sparsity {100 * sparse.stats.sparsity:.1f}% of global-attention FLOPs",
-                      speedup_line, "", "vs ground truth:", table, "",
-                      "sparse vs dense:", *(f"  {p}" for p in deviation_parts(record["sparse_vs_dense"]))],
+                      comparison.speedup_line, "", "vs ground truth:", table, "",
+                      "sparse vs dense:", *(f"  {p}" for p in deviation_parts(comparison.deviation))],
                      ground_truth=scene.depth)
-    print(f"saf3r demo: {model_name}, weights: {I.describe_weights(weights, seed)}")
+    print(f"saf3r demo: {model_name}, weights: {describe_weights(weights, seed)}")
     for result in results.values():
         print(f"  {result.stats.summary()}")
-    print(f"  {speedup_line}")
-    print(f"  sparse vs dense: {', '.join(deviation_parts(record['sparse_vs_dense']))}")
+    print(f"  {comparison.speedup_line}")
+    print(f"  sparse vs dense: {', '.join(deviation_parts(comparison.deviation))}")
     print("  vs ground truth:")
     print("\n".join(f"    {line}" for line in table.splitlines()))
     print(f"  wrote {Path(args.out)}/: report.png, metrics.json, profile.yaml, scene/, dense/, sparse/")

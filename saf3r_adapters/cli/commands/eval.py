@@ -1,7 +1,7 @@
 """``saf3r eval``: a benchmark's metrics for the dense model and for a sparse profile, side by side."""
 from __future__ import annotations
 
-from saf3r_adapters.cli.commands.run import add_model_arguments, announce_weights, log, plural, seed_of
+from saf3r_adapters.cli.common import add_model_arguments, announce_weights, format_table, log, plural, shows_progress
 
 NAME = "eval"
 HELP = ("evaluate a model on a benchmark layout (7scenes, eth3d, co3d, scannet), dense and with a sparse profile; "
@@ -28,62 +28,42 @@ def add_arguments(parser) -> None:
     add_model_arguments(parser)
 
 
-def format_table(columns: dict[str, dict[str, float]]) -> str:
-    """Rows: the metrics of the first column; one column per run, then Δ (second minus first) when there are two."""
-    names = list(columns)
-    metrics = list(next(iter(columns.values())))
-    header = ["metric", *names] + (["delta"] if len(names) == 2 else [])
-    rows = [header]
-    for metric in metrics:
-        values = [columns[n].get(metric, float("nan")) for n in names]
-        row = [metric, *(f"{v:.4f}" for v in values)]
-        if len(values) == 2:
-            row.append(f"{values[1] - values[0]:+.4f}")
-        rows.append(row)
-    widths = [max(len(r[c]) for r in rows) for c in range(len(header))]
-    return "\n".join("  ".join(cell.rjust(w) if c else cell.ljust(w) for c, (cell, w) in enumerate(zip(r, widths)))
-                     for r in rows)
-
-
 def run(args) -> int:
     import json
-    import sys
     from pathlib import Path
 
-    from saf3r_adapters.running import inference as I
-    from saf3r_adapters.evaluation.datasets import evaluate_scene, load_scenes, summarize
-    from saf3r_adapters.running.outputs import output_file
-
     from saf3r_adapters.core.registry import get_registry
+    from saf3r_adapters.evaluation.datasets import evaluate_scene, load_scenes, summarize
+    from saf3r_adapters.running.inference import describe_weights
+    from saf3r_adapters.running.outputs import output_file
+    from saf3r_adapters.running.session import RunSession
 
     out = Path(args.out or f"eval_{args.model}_{args.dataset}.json")
     with output_file(out, args.overwrite, inputs=[args.root]) as temp:
         get_registry().adapter_for_model_name(args.model)  # an unknown model fails before any progress line
         scenes = load_scenes(args.dataset, args.root, args.scenes.split(",") if args.scenes else None, args.frames)
-        device = I.resolve_device(args.device)
-        dtype = I.resolve_dtype(args.dtype, device)
-        warmup = I.default_warmup(device) if args.warmup is None else args.warmup
-        log(args, f"{plural(len(scenes), args.dataset + ' scene')}; building {args.model} on {device}")
-        seed = seed_of(args)
-        adapter, model, weights = I.load_model(args.model, args.weights, device, seed)
-        announce_weights(args, weights, seed)
-        runs = {"dense": None}  # the unpatched model
-        if args.profile not in (None, "dense"):
-            runs[args.profile] = I.resolve_profile(args.profile, model, adapter)
-        per_scene: dict[str, dict[str, dict]] = {name: {} for name in runs}
-        for index, scene in enumerate(scenes, start=1):
-            log(args, f"[{index}/{len(scenes)}] {scene.name}: {len(scene)} frames")
-            inputs = adapter.preprocess(model, scene.image_paths, args.resolution)
-            for name, profile in runs.items():
-                result = I.run_model(adapter, model, inputs, profile, dtype, label=f"{scene.name} {name}",
-                                     progress=not args.quiet and sys.stderr.isatty(), backend=args.backend,
-                                     warmup=warmup)
-                scores = evaluate_scene(scene, result.prediction, args.gt_samples)
-                scores["seconds"] = result.stats.seconds
-                scores["sparsity"] = result.stats.sparsity
-                per_scene[name][scene.name] = scores
+        session = RunSession(args.model, args.weights, device=args.device, dtype=args.dtype, backend=args.backend,
+                             warmup=args.warmup, seed=args.seed)
+        with session:
+            log(args, f"{plural(len(scenes), args.dataset + ' scene')}; building {args.model} on {session.device}")
+            session.load()
+            announce_weights(args, session.weights, session.seed)
+            runs = {"dense": None}  # the unpatched model
+            if args.profile not in (None, "dense"):
+                runs[args.profile] = session.resolve_profile(args.profile)
+            per_scene: dict[str, dict[str, dict]] = {name: {} for name in runs}
+            for index, scene in enumerate(scenes, start=1):
+                log(args, f"[{index}/{len(scenes)}] {scene.name}: {len(scene)} frames")
+                inputs = session.preprocess(scene.image_paths, args.resolution)
+                for name, profile in runs.items():
+                    result = session.run(inputs, profile, label=f"{scene.name} {name}", progress=shows_progress(args))
+                    scores = evaluate_scene(scene, result.prediction, args.gt_samples)
+                    scores["seconds"] = result.stats.seconds
+                    scores["sparsity"] = result.stats.sparsity
+                    per_scene[name][scene.name] = scores
+        weights, seed = session.weights, session.seed
         summary = {name: summarize(args.dataset, results) for name, results in per_scene.items()}
-        print(f"saf3r eval: {args.model} (weights: {I.describe_weights(weights, seed)}) on {args.dataset}, "
+        print(f"saf3r eval: {args.model} (weights: {describe_weights(weights, seed)}) on {args.dataset}, "
               f"{plural(len(scenes), 'scene')}, at most {args.frames} frames each")
         print(format_table(summary))
         record = {"model": args.model, "weights": weights, "pretrained": weights != "random", "seed": seed,

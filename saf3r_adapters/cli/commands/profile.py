@@ -5,9 +5,6 @@ NAME = "profile"
 HELP = ("profile a model's global-attention heads on calibration images (per-head NMSE under the FLOP or measured-"
         "time budget of a uniform stride at the target sparsity) and write a saf3r profile")
 
-DTYPES = {"fp32": "float32", "bf16": "bfloat16", "fp16": "float16"}
-
-
 def add_arguments(parser) -> None:
     parser.add_argument("--model", required=True, help="model name, e.g. vggt, pi3, da3-small (see `saf3r adapters`)")
     parser.add_argument("--weights", default=None,
@@ -32,7 +29,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--out", required=True, help="output profile (YAML; created with its parent folders)")
     parser.add_argument("--overwrite", action="store_true", help="replace an existing --out file (never one of the inputs)")
     parser.add_argument("--device", default=None, help="torch device (default: cuda if available, else cpu)")
-    parser.add_argument("--dtype", choices=["auto", *DTYPES], default="auto",
+    parser.add_argument("--dtype", choices=["auto", "fp32", "bf16", "fp16"], default="auto",
                         help="autocast dtype of the forward (default: bf16 on CUDA, fp32 on CPU)")
     parser.add_argument("--backend", choices=["auto", "reference", "fast"], default="auto",
                         help="kernel backend for the candidates (default: auto)")
@@ -42,33 +39,33 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     import torch
 
-    from saf3r_adapters.running import inference as I
-    from saf3r_adapters.profiling.calibration import load_calibration
+    from saf3r_adapters.cli.common import announce_weights
     from saf3r_adapters.core.errors import Saf3rError
-    from saf3r_adapters.profiling.latency import LatencyTable
-    from saf3r_adapters.running.outputs import output_file
-    from saf3r_adapters.profiling.profiler import profile_model
     from saf3r_adapters.core.registry import get_registry
-
-    from saf3r_adapters.cli.commands.run import announce_weights, seed_of
+    from saf3r_adapters.profiling.calibration import load_calibration
+    from saf3r_adapters.profiling.latency import LatencyTable
+    from saf3r_adapters.profiling.profiler import profile_model
+    from saf3r_adapters.running.inference import describe_weights, dtype_name
+    from saf3r_adapters.running.outputs import output_file
+    from saf3r_adapters.running.session import RunSession
 
     if args.frames < 1:
         raise Saf3rError(f"--frames must be >= 1, got {args.frames}")
     with output_file(args.out, args.overwrite, inputs=args.calib) as temp:
-        device = torch.device(args.device or ("cuda" if torch.cuda.is_available() else "cpu"))
-        dtype_name = args.dtype if args.dtype != "auto" else ("bf16" if device.type == "cuda" else "fp32")
-        autocast = None if dtype_name == "fp32" else getattr(torch, DTYPES[dtype_name])
+        session = RunSession(args.model, args.weights, device=args.device, dtype=args.dtype, backend=args.backend,
+                             seed=args.seed)
         get_registry().adapter_for_model_name(args.model)  # an unknown model fails first
-        seed = seed_of(args)
-        adapter, model, weights = I.load_model(args.model, args.weights, device, seed)
+        session.load()
+        adapter, model, weights, seed = session.adapter, session.model, session.weights, session.seed
         announce_weights(args, weights, seed)
         scenes = load_calibration(adapter, model, args.calib, args.frames, args.resolution)
         latency = LatencyTable.load(args.latency_table) if args.latency_table else None
+        autocast = None if session.dtype == torch.float32 else session.dtype
         profile = profile_model(model, scenes, sparsity=args.sparsity, adapter=adapter, progress=not args.no_progress,
-                                backend=args.backend, autocast_dtype=autocast, description=scenes.description,
+                                backend=session.backend, autocast_dtype=autocast, description=scenes.description,
                                 budget=args.budget, latency=latency)
-        profile.provenance.update(weights=weights, pretrained=weights != "random", seed=seed, device=str(device),
-                                  dtype=dtype_name, command="saf3r profile")
+        profile.provenance.update(weights=weights, pretrained=weights != "random", seed=seed,
+                                  device=str(session.device), dtype=dtype_name(session.dtype), command="saf3r profile")
         profile.save(temp)
     path = args.out
     search = profile.search
@@ -78,5 +75,5 @@ def run(args) -> int:
     print(f"wrote {path}: {profile.model}, {profile.num_layers} global layers x {profile.num_heads} heads, "
           f"sparsity {search['sparsity']:.3f} (target {search['sparsity_target']}) on "
           f"{search['layout']['num_frames']} frames, {args.budget} budget: FLOPs {cost['flops']['profile']:.3f} of "
-          f"dense (baseline {cost['flops']['baseline']:.3f}){time_cost}; weights: {I.describe_weights(weights, seed)}")
+          f"dense (baseline {cost['flops']['baseline']:.3f}){time_cost}; weights: {describe_weights(weights, seed)}")
     return 0

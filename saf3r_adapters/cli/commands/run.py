@@ -1,34 +1,12 @@
 """``saf3r run``: reconstruct one scene from image files with a sparse-attention profile and write the exports."""
 from __future__ import annotations
 
-import sys
-
+from saf3r_adapters.cli.common import add_model_arguments, announce_weights, deviation_parts, log, plural, shows_progress
 from saf3r_adapters.running.colmap_export import DEFAULT_MAX_REPROJ_PX  # numpy only: --help stays free of torch
 
 NAME = "run"
 HELP = ("reconstruct a scene from images with a sparse-attention profile; writes a point cloud (PLY), a scene with "
         "cameras (GLB), cameras (JSON) and depth/confidence (NPZ)")
-
-
-def add_model_arguments(parser) -> None:
-    """Options shared by ``run``, ``eval`` and ``demo``: weights, preprocessing size, device, dtype, backend."""
-    parser.add_argument("--weights", default=None,
-                        help="Hugging Face Hub id, local checkpoint (file or folder), or 'random' "
-                             "(default: the model's published weights)")
-    parser.add_argument("--resolution", "--process-res", dest="resolution", type=int, default=None,
-                        help="processing resolution of the model's preprocessing; what the number means and its "
-                             "default are the model's own (`saf3r adapters` lists them; default: the model's)")
-    parser.add_argument("--device", default=None, help="torch device (default: cuda if available, else cpu)")
-    parser.add_argument("--dtype", choices=["auto", "fp32", "bf16", "fp16"], default="auto",
-                        help="autocast dtype (default: bf16 on CUDA, fp16 where bf16 is unsupported, fp32 on CPU)")
-    parser.add_argument("--backend", choices=["auto", "reference", "fast"], default="auto",
-                        help="sparse kernel backend (default: fast kernels on CUDA where available)")
-    parser.add_argument("--warmup", type=int, default=None,
-                        help="untimed forwards before each timed one, on every path (default: 1)")
-    parser.add_argument("--seed", type=int, default=None,
-                        help="seed of random-init weights and of any sampling (default: 0); on CPU the same command "
-                             "gives the same numbers")
-    parser.add_argument("--quiet", action="store_true", help="no progress messages on stderr")
 
 
 def add_arguments(parser) -> None:
@@ -60,39 +38,6 @@ def add_arguments(parser) -> None:
                              "under torchrun --standalone. Under torchrun (multi-node: --nnodes, --rdzv-endpoint) "
                              "the processes come from the launcher and --nproc is not needed")
     add_model_arguments(parser)
-
-
-def log(args, message: str) -> None:
-    if not args.quiet:
-        print(f"saf3r {args.command}: {message}", file=sys.stderr, flush=True)
-
-
-def seed_of(args) -> int:
-    """``--seed``, or the fixed default (:data:`saf3r_adapters.running.inference.DEFAULT_SEED`)."""
-    from saf3r_adapters.running.inference import DEFAULT_SEED
-
-    return DEFAULT_SEED if args.seed is None else args.seed
-
-
-def announce_weights(args, weights: str, seed: int) -> None:
-    """A random init is announced on stderr as soon as it is made (with --quiet, only the summary says so)."""
-    if weights == "random" and not getattr(args, "quiet", False):
-        print(f"saf3r {args.command}: note: weights are a RANDOM INIT (seed {seed}), not the published model; "
-              "outputs show the pipeline and timing, not the model's quality", file=sys.stderr, flush=True)
-
-
-def plural(count: int, noun: str) -> str:
-    return f"{count} {noun}{'' if count == 1 else 's'}"
-
-
-def deviation_parts(deviation: dict[str, float]) -> list[str]:
-    """Readable pieces of :func:`saf3r_adapters.evaluation.metrics.prediction_deviation`."""
-    parts = []
-    if "pose_rot_deg" in deviation:
-        parts.append(f"pose {deviation['pose_rot_deg']:.3g} deg rot / {deviation['pose_trans_deg']:.3g} deg trans")
-    parts.append(f"depth {100 * deviation['depth_abs_rel']:.3g}% abs rel")
-    parts.append(f"points {100 * deviation['points_rel']:.3g}% of scene scale")
-    return parts
 
 
 def without_option(argv: list[str], name: str) -> list[str]:
@@ -157,39 +102,34 @@ def run_on(args, images, device, parallel) -> int:
 
     from saf3r_adapters.running import inference as I
     from saf3r_adapters.running.exports import export_prediction
-    from saf3r_adapters.evaluation.metrics import prediction_deviation
     from saf3r_adapters.running.outputs import output_folder
-    from saf3r_adapters.core.registry import get_registry
     from saf3r_adapters.running.report import write_report
+    from saf3r_adapters.running.session import RunSession
 
     writer = parallel is None or parallel.rank == 0  # one process writes --out; the others only compute
     args.quiet = args.quiet or not writer  # and only it reports progress
-    dtype = I.resolve_dtype(args.dtype, device)
-    warmup = I.default_warmup(device) if args.warmup is None else args.warmup
-    seed = seed_of(args)
+    session = RunSession(args.model, args.weights, device=device, dtype=args.dtype, backend=args.backend,
+                         warmup=args.warmup, seed=args.seed, parallel=parallel)
+    seed = session.seed
     names = [p.name for p in images]
     folder = output_folder(args.out, args.overwrite, inputs=images) if writer else contextlib.nullcontext()
-    with folder as stage:
-        log(args, f"building {args.model} on {device}" + (f" ({parallel})" if parallel else ""))
-        adapter, model, weights = I.load_model(args.model, args.weights, device, seed)
+    with folder as stage, session:
+        log(args, f"building {args.model} on {session.device}" + (f" ({parallel})" if parallel else ""))
+        session.load()
+        weights = session.weights
         if writer:
             announce_weights(args, weights, seed)
-        if parallel is not None and weights == "random":  # same seed everywhere, but make sure: rank 0's weights
-            from saf3r_adapters.running.parallel import broadcast_module
-
-            broadcast_module(model, parallel)
-        profile = I.resolve_profile(args.profile, model, adapter)
+        profile = session.resolve_profile(args.profile)
         if args.compare_dense and I.is_dense(profile):
             log(args, f"note: profile {args.profile!r} is all dense, so --compare-dense compares the model with itself")
         log(args, f"preprocessing {plural(len(images), 'image')}")
-        inputs = adapter.preprocess(model, images, args.resolution)
-        progress = not args.quiet and sys.stderr.isatty()
+        inputs = session.preprocess(images, args.resolution)
+        progress = shows_progress(args)
         log(args, f"running with profile {args.profile}")
-        main = I.run_model(adapter, model, inputs, profile, dtype, label=f"profile {args.profile}",
-                           progress=progress, backend=args.backend, warmup=warmup, parallel=parallel)
+        main = session.run(inputs, profile, label=f"profile {args.profile}", progress=progress)
         if not writer:
             if args.compare_dense:
-                I.run_model(adapter, model, inputs, None, dtype, warmup=warmup, parallel=parallel)
+                session.run(inputs, None)
             return 0
         summary = {"model": args.model, "weights": weights, "pretrained": weights != "random", "seed": seed,
                    "profile": args.profile, "images": names, "run": main.stats.to_dict()}
@@ -213,20 +153,19 @@ def run_on(args, images, device, parallel) -> int:
                          + (f", {colmap['mean_reproj_px_after_ba']:.3f} px after BA" if args.ba else ""))
         if args.compare_dense:
             log(args, "running the unpatched model (--compare-dense)")
-            dense = I.run_model(adapter, model, inputs, None, dtype, progress=progress, warmup=warmup,
-                                parallel=parallel)
+            comparison = session.compare_dense(inputs, main, progress=progress)
+            dense, deviation = comparison.dense, comparison.deviation
             (stage / "dense").mkdir()
             export_prediction(stage / "dense", dense.prediction, names, args.conf_percentile, seed=seed)
-            deviation = prediction_deviation(main.prediction, dense.prediction)
-            speedup_line = I.speedup_line(dense.stats, main.stats)
-            summary.update(dense=dense.stats.to_dict(), deviation=deviation,
-                           speedup=I.speedup(dense.stats, main.stats), speedup_measured=speedup_line)
-            lines += [dense.stats.summary(), speedup_line, "sparse vs dense: " + ", ".join(deviation_parts(deviation))]
+            summary.update(dense=dense.stats.to_dict(), deviation=deviation, speedup=comparison.speedup,
+                           speedup_measured=comparison.speedup_line)
+            lines += [dense.stats.summary(), comparison.speedup_line,
+                      "sparse vs dense: " + ", ".join(deviation_parts(deviation))]
             write_report(stage / "report.png", f"saf3r run: {args.model}, profile {args.profile}",
                          f"weights: {I.describe_weights(weights, seed)}", profile, main.prediction.images,
                          {"dense": dense.prediction.depth, "sparse": main.prediction.depth},
                          {"dense": dense.stats.seconds, "sparse": main.stats.seconds},
-                         [f"sparsity {100 * main.stats.sparsity:.1f}%", speedup_line,
+                         [f"sparsity {100 * main.stats.sparsity:.1f}%", comparison.speedup_line,
                           "sparse vs dense:", *(f"  {part}" for part in deviation_parts(deviation))])
         (stage / "summary.json").write_text(json.dumps(summary, indent=1))
     print(f"saf3r run: {args.model}, weights: {I.describe_weights(weights, seed)}, profile: {args.profile}")
