@@ -370,3 +370,27 @@ def test_eval_and_demo_run_through_one_run_session(rendered, tmp_path, monkeypat
                          "--views", "3", "--height", "56", "--width", "70", "--quiet")
     assert code == 0
     assert (len(loads), len(session_runs), len(model_runs)) == (2, 4, 4)
+
+
+def test_a_run_session_keeps_one_patch_until_the_model_must_run_otherwise(kitchen, monkeypatch):
+    needs_da3()
+    from saf3r_adapters.core.patching import PatchHandle
+    from saf3r_adapters.running.session import RunSession
+
+    def patched_sites(session):
+        return [site.path for site in session.adapter.global_sites(session.model) if "forward" in vars(site.module)]
+
+    patches = counted(monkeypatch, PatchHandle, "__init__")
+    with RunSession("da3-small", "random", device="cpu", warmup=0) as session:
+        session.load()
+        profile = session.resolve_profile("uniform:stride,stride=4")
+        assert len(patches) == 1 and len(patched_sites(session)) == 4  # checked by patching, before any input
+        inputs = session.preprocess(sorted(kitchen.iterdir())[:2], 70)
+        first, second = session.run(inputs, profile), session.run(inputs, profile)
+        assert len(patches) == 1 and first.stats.sparsity == second.stats.sparsity > 0
+        comparison = session.compare_dense(inputs, second)
+        assert not patched_sites(session) and comparison.dense.stats.sparsity == 0
+        assert comparison.speedup == comparison.dense.stats.seconds / second.stats.seconds
+        session.run(inputs, profile)
+        assert len(patches) == 2 and patched_sites(session)
+    assert not patched_sites(session)  # leaving the block restores the upstream model

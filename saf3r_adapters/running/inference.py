@@ -310,11 +310,9 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
     label = label or ("dense (unpatched)" if profile is None else f"profile {profile.model}")
     args, kwargs = _to_device(inputs, device)
     layout: list[TokenLayout] = []
-    if patched is not None:
-        handle = patched
-    else:
-        handle = (patch(model, profile, adapter=adapter, backend=backend, parallel=parallel)
-                  if profile is not None else None)
+    handle = patched
+    if handle is None and profile is not None:
+        handle = patch(model, profile, adapter=adapter, backend=backend, parallel=parallel)
     layout_hook = None
     if handle is None:  # the patch records the layout itself; unpatched, ask the adapter from the same hook point
         layout_hook = adapter.layout_module(model).register_forward_pre_hook(
