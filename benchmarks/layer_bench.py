@@ -228,36 +228,31 @@ def dense_rate(bench: Bench, frames: int, gen) -> dict:
 
 
 def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, inputs: str = "random",
-             heads: int | None = None, tile: int | None = None) -> None:
-    """``tile``: token-mode tile size for dino_topk (default: the fast path's)."""
-    from saf3r_kernels import fast
+             heads: int | None = None) -> None:
+    from saf3r_kernels import fast, triton_dino
 
     heads = heads or HEADS
-    tile = tile or fast.TOKEN_TILE  # block mode's tiles follow spec.block; token mode runs query_attention
     layout = layout_for(frames)
     q, k, v = (planted_qkv if inputs == "planted" else random_qkv)(layout, heads, gen)
     ctx = KernelContext(layout)
     fn = lookup(spec.kind).fast
-    if isinstance(spec, DinoTopK):
-        fn = lambda *args: fast.dino_topk(*args, tile=tile)  # noqa: E731
+    token_mode = isinstance(spec, DinoTopK) and spec.mode == "token"
     row = {"kind": name, "spec": spec.label, "inputs": inputs, "frames": frames, "tokens": layout.num_tokens,
-           "heads": heads, **({"tile": tile} if isinstance(spec, DinoTopK) and spec.mode == "token" else {})}
+           "heads": heads, **({"tile": triton_dino.QUERY_TILE} if token_mode else {})}
     try:
         if isinstance(spec, DinoTopK):
             row["index_s"] = timed(lambda: fast.dino_local_index(spec, q, k, KernelContext(layout)), max_reps=3)
             local = fast.dino_local_index(spec, q, k, ctx)
             row["index_mbytes"] = local.numel() * local.element_size() / 1e6
             row["keys_per_query_kept"] = spec.keys_per_patch_query(layout)
-            if spec.mode == "token":  # query_attention: each 16-query tile scores 16x its own keys (block diagonal)
-                from saf3r_kernels import triton_dino
-
+            if token_mode:  # query_attention: each 16-query tile scores 16x its own keys (block diagonal)
                 row["processed_patch_flops"] = (4.0 * layout.num_frames * layout.num_patches * HEAD_DIM * heads
                                                 * triton_dino.QUERY_TILE
                                                 * (spec.keys_per_patch_query(layout)))
             else:
                 row["index_and_lists_s"] = timed(
-                    lambda: fast.dino_lists(spec, q, k, KernelContext(layout), tile), max_reps=3)
-                tile_rows, start, stop, keys, _ = fast.dino_lists(spec, q, k, ctx, tile)
+                    lambda: fast.dino_lists(spec, q, k, KernelContext(layout)), max_reps=3)
+                tile_rows, start, stop, keys = fast.dino_lists(spec, q, k, ctx)
                 queries_per_tile = (tile_rows >= 0).sum(1).double()
                 processed = (queries_per_tile[None] * (stop - start).double()).sum().item() * 4 * HEAD_DIM * heads
                 row["mean_keys_per_tile"] = (stop - start).double().mean().item()
@@ -459,7 +454,6 @@ def main(argv=None) -> int:
                         help="profile sizes also run (fast backend) on planted inputs")
     parser.add_argument("--kinds", default=",".join(KINDS), help="kinds measured at S < 1000")
     parser.add_argument("--large-kinds", default=",".join(KINDS), help="kinds measured at S >= 1000")
-    parser.add_argument("--tiles", default="", help="extra token-mode tile sizes to measure, e.g. 32,64")
     parser.add_argument("--profile", type=Path, help="original VGGT profile JSON (seed-profiles/vggt.json)")
     parser.add_argument("--original", type=Path, help="folder with the original saf3r/patch and saf3r/triton sources")
     parser.add_argument("--budget-s", type=float, default=520.0, help="stop starting new measurements after this")
@@ -482,7 +476,6 @@ def main(argv=None) -> int:
     bench.results["ceilings"] = ceilings()
     print(json.dumps(bench.results["env"]), json.dumps(bench.results["ceilings"]), flush=True)
     sizes = [int(x) for x in args.sizes.split(",")]
-    tiles = [int(x) for x in args.tiles.split(",") if x]
     kinds = [n for n in args.kinds.split(",") if n]
     large = [s for s in sizes if s >= 1000]
     try:
@@ -494,10 +487,6 @@ def main(argv=None) -> int:
                     kind_row(bench, name, KINDS[name], frames, dense, gen, inputs="planted")
             if "dino-token" in kinds:
                 kind_row(bench, "dino-token", KINDS["dino-token"], frames, dense, gen, heads=1)
-            for tile in tiles:  # token-mode tile sizes other than the default
-                for inputs in ("random", "planted"):
-                    kind_row(bench, f"dino-token-tile{tile}", KINDS["dino-token"], frames, dense, gen,
-                             inputs=inputs, tile=tile)
         if 500 in sizes:
             index_rows(bench, 500, args.original, gen)
         if args.profile:

@@ -9,9 +9,9 @@ head group ``q, k, v [B, Hg, N, D]`` (every head of the group shares the spec) �
   the group in one chunked fp32 pass, see :mod:`saf3r_kernels.indices`).
 - ``own_frame``: a reshape of the frames onto the SDPA batch dimension (no N×N mask).
 - ``broadcast_anchor``: the anchor's T×T attention map, then one batched matmul over all frames.
-- ``dino_topk``: the tile-shared gathered-key Triton kernel of :mod:`saf3r_kernels.triton_dino`, with the per-input
-  per-frame Top-K index from its fused kernel; special-token queries run one SDPA pass. Registered only when Triton
-  imports; without it the reference runs.
+- ``dino_topk`` (Triton, :mod:`saf3r_kernels.triton_dino`): token mode gives each patch query its own per-frame
+  Top-K keys straight from the per-input index; block mode shares a block's key union; special-token queries run one
+  SDPA pass. Registered only when Triton imports; without it the reference runs.
 
 Everything but ``dino_topk`` is plain PyTorch and runs on any device (tests call these functions on CPU tensors).
 """
@@ -35,10 +35,6 @@ try:
 except ImportError:  # no Triton: dino_topk keeps its reference implementation
     triton_dino = None
 
-TOKEN_TILE = 16
-"""Patch queries per tile in token mode (4×4 patches; at most 64, one bit of the kernel's membership word each).
-Measured on H100 (BENCHMARKS.md): 16 beats 32 and 64; every query of a tile scores the whole union of the tile's
-key lists, and a smaller tile's union wastes fewer scores, which outweighs the lower tensor-core rate of 16-row tiles."""
 UNION_CHUNK_BYTES = 1 << 29
 """Bytes of the membership table one union-building chunk may hold."""
 
@@ -148,30 +144,27 @@ def _block_tiles(block: int) -> tuple[int, int]:
     return tile, -(-block // tile)
 
 
-def union_lists(local_index: torch.Tensor, members: torch.Tensor, layout: TokenLayout, token_mode: bool):
-    """Per list (a tile or a block of patch queries) the union of its members' key lists, in CSR form.
+def union_lists(local_index: torch.Tensor, members: torch.Tensor, layout: TokenLayout):
+    """Per list (a block of patch queries) the union of its members' key lists, in CSR form.
 
     Args:
         local_index: ``[B, S·P, S, K]`` per-frame Top-K patch indices of every patch query.
         members: ``[G, M]`` patch ids of each list's queries (-1 = padding).
     Returns:
-        ``(start [B, G] int64, stop [B, G] int64, keys [nnz] int32, masks [nnz] int64 | None)``: list g of batch b
-        is ``keys[start[b, g]:stop[b, g]]`` (sequence positions, ascending); in token mode ``masks`` holds bit m for
-        every member m whose own list has the key (the per-frame Top-K lists have no duplicates, so sums are ORs).
+        ``(start [B, G] int64, stop [B, G] int64, keys [nnz] int32)``: list g of batch b is
+        ``keys[start[b, g]:stop[b, g]]`` (sequence positions, ascending).
     Built on the device in chunks of lists: the membership table of a chunk is ``[chunk, S·P]``.
     """
     b = local_index.shape[0]
     s, p = layout.num_frames, layout.num_patches
     g, m = members.shape
-    if token_mode and m > 64:
-        raise ValueError(f"union_lists: token mode needs at most 64 queries per list, got {m}")
     device = local_index.device
     patch_pos = layout.patch_index(device).flatten().to(torch.int32)
     frame_offset = (torch.arange(s, device=device) * p).view(1, 1, s, 1)
     valid = members >= 0
-    weight = torch.where(valid, 1 << torch.arange(m, device=device) if token_mode else 1, 0)  # [G, M]
+    weight = valid.long()  # [G, M]: padding members add nothing
     per_chunk = max(1, min(UNION_CHUNK_BYTES // (s * p * 8), UNION_CHUNK_BYTES // (m * local_index[0, 0].numel() * 8)))
-    counts, keys, masks = [], [], []
+    counts, keys = [], []
     for batch in range(b):
         for start in range(0, g, per_chunk):
             chunk = members[start:start + per_chunk]
@@ -183,11 +176,9 @@ def union_lists(local_index: torch.Tensor, members: torch.Tensor, layout: TokenL
             list_id, key = table.nonzero(as_tuple=True)
             counts.append(torch.bincount(list_id, minlength=rows))
             keys.append(patch_pos[key])
-            if token_mode:
-                masks.append(table[list_id, key])
     count = torch.cat(counts)
     stop = count.cumsum(0).view(b, g)
-    return stop - count.view(b, g), stop, torch.cat(keys), torch.cat(masks) if token_mode else None
+    return stop - count.view(b, g), stop, torch.cat(keys)
 
 
 FUSED_TOPK_MAX = 16
@@ -224,38 +215,29 @@ def dino_local_index(spec: DinoTopK, q, k, ctx: KernelContext) -> torch.Tensor:
     return ctx.cached(("fast_dino_index", spec.source, spec.topk), build)
 
 
-def dino_lists(spec: DinoTopK, q, k, ctx: KernelContext, tile: int):
-    """Tiles and their key lists for :func:`triton_dino.tile_attention`, cached per input:
-    ``(tile_rows [T, BM] int32, list_start [B, T], list_stop [B, T], keys, masks | None)``. Token mode runs
-    :func:`triton_dino.query_attention` instead; ``token`` lists remain for the layer benchmark's comparison."""
+def dino_lists(spec: DinoTopK, q, k, ctx: KernelContext):
+    """Block mode's tiles and their key lists for :func:`triton_dino.tile_attention`, cached per input:
+    ``(tile_rows [T, BM] int32, list_start [B, T], list_stop [B, T], keys)``."""
     lay = ctx.layout
-    token_mode = spec.mode == "token"
 
     def build():
         local_index = dino_local_index(spec, q, k, ctx)
-        if token_mode:
-            members = _token_tiles(lay, tile, q.device)
-            tiles, tile_list = members, torch.arange(members.shape[0], device=q.device)
-        else:
-            block = min(spec.block, lay.num_patches)  # a block never spans frames
-            members = _block_lists(lay, block, q.device)
-            height, pieces = _block_tiles(block)
-            tiles = torch.nn.functional.pad(members, (0, height * pieces - block), value=-1)
-            tiles = tiles.view(-1, height)
-            tile_list = torch.arange(members.shape[0], device=q.device).repeat_interleave(pieces)
-        start, stop, keys, masks = union_lists(local_index, members, lay, token_mode)
+        block = min(spec.block, lay.num_patches)  # a block never spans frames
+        members = _block_lists(lay, block, q.device)
+        height, pieces = _block_tiles(block)
+        tiles = torch.nn.functional.pad(members, (0, height * pieces - block), value=-1).view(-1, height)
+        tile_list = torch.arange(members.shape[0], device=q.device).repeat_interleave(pieces)
+        start, stop, keys = union_lists(local_index, members, lay)
         patch_pos = lay.patch_index(q.device).flatten()
         tile_rows = torch.where(tiles >= 0, patch_pos[tiles.clamp(min=0)], -1).to(torch.int32).contiguous()
-        return tile_rows, start[:, tile_list].contiguous(), stop[:, tile_list].contiguous(), keys, masks
+        return tile_rows, start[:, tile_list].contiguous(), stop[:, tile_list].contiguous(), keys
 
-    key = ("fast_dino_lists", spec.source, spec.topk, spec.mode, spec.block if not token_mode else tile)
-    return ctx.cached(key, build)
+    return ctx.cached(("fast_dino_lists", spec.source, spec.topk, spec.block), build)
 
 
-def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext, tile: int = TOKEN_TILE):
+def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
     """Token mode: :func:`triton_dino.query_attention` straight from the per-frame index (exact per query, no
-    memory beyond the index). Block mode: :func:`triton_dino.tile_attention` over each block's union list
-    (``tile``: only for the layer benchmark's token-mode lists)."""
+    memory beyond the index). Block mode: :func:`triton_dino.tile_attention` over each block's union list."""
     lay = ctx.layout
     out = torch.empty_like(v)
     special = _special(lay, q.device)
@@ -270,8 +252,8 @@ def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext, tile: int = TOKEN_TIL
         triton_dino.query_attention(q, k, v, out, tiles, index, lay.num_patches, lay.tokens_per_frame,
                                     lay.special_before, extra)
         return out
-    tile_rows, start, stop, keys, masks = dino_lists(spec, q, k, ctx, tile)
-    triton_dino.tile_attention(q, k, v, out, tile_rows, start, stop, keys, masks, extra)
+    tile_rows, start, stop, keys = dino_lists(spec, q, k, ctx)
+    triton_dino.tile_attention(q, k, v, out, tile_rows, start, stop, keys, extra)
     return out
 
 

@@ -8,7 +8,8 @@ compiled or benchmarked per sequence length, and Triton's on-disk cache holds ev
   straight from the ``[B, S·P, S, K]`` int16 index (no union lists, so no memory beyond the index). A program
   holds a tile of 16 spatially coherent queries; per step it gathers each query's next keys and scores them with
   one ``tl.dot`` masked to the query's own columns (block diagonal), so neighbouring queries' shared keys hit L1/L2.
-- :func:`tile_attention` (block mode): attention of query tiles over a key list shared by the tile (CSR).
+- :func:`tile_attention` (block mode): attention of query tiles over a key list shared by the tile (CSR): every
+  query of a tile attends the union of the block's key lists.
 - :func:`per_frame_topk`: for every query row and every frame, the ``topk`` most similar key rows of that frame,
   fused (the similarity tile never leaves the chip), so the per-input index costs O(N·S·K) memory and no N² traffic.
 
@@ -25,8 +26,6 @@ import triton.language as tl
 
 _INTERPRET = os.environ.get("TRITON_INTERPRET") == "1"
 LOG2E = 1.4426950408889634
-MASK_BITS = 64
-"""Queries per tile in token mode: one bit of an int64 membership word each."""
 
 
 QUERY_TILE = 16
@@ -62,6 +61,28 @@ def _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, 
     return acc, m_new, l_i
 
 
+@triton.jit
+def _attend_extra(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, Extra, num_extra, row_ok, offs_d,
+                  qk_scale, BN: tl.constexpr, DOT_PRECISION: tl.constexpr):
+    """The online-softmax steps over ``Extra`` (keys every valid query row attends), ``BN`` keys at a time."""
+    for j in range(0, num_extra, BN):
+        offs = j + tl.arange(0, BN)
+        ok = offs < num_extra
+        kpos = tl.load(Extra + offs, mask=ok, other=0).to(tl.int64)
+        acc, m_i, l_i = _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, kpos, ok,
+                                      ok[None, :] & row_ok[:, None], offs_d, qk_scale, DOT_PRECISION)
+    return acc, m_i, l_i
+
+
+@triton.jit
+def _store_rows(O, acc, l_i, b, h, rows, row_ok, stride_ob, stride_oh, stride_on, offs_d):
+    """Normalize and write the valid rows (a row that attended nothing is written as zeros)."""
+    l_i = tl.where(l_i == 0.0, 1.0, l_i)
+    out = acc / l_i[:, None]
+    tl.store(O + b * stride_ob + h * stride_oh + rows[:, None] * stride_on + offs_d[None, :],
+             out.to(O.dtype.element_ty), mask=row_ok[:, None])
+
+
 # Triton specializes integer arguments on divisibility by 16, i.e. compiles a variant per pattern. The counts that
 # change with the frame count are loop bounds, where that gains nothing: they are not specialized, so a new S never
 # recompiles. Strides keep it (vectorized loads and stores): q/k/v strides are multiples of D, and the index's rows
@@ -71,9 +92,9 @@ def _tile_attention_kernel(
     Q, K, V, O,
     stride_qb, stride_qh, stride_qn, stride_kb, stride_kh, stride_kn,
     stride_vb, stride_vh, stride_vn, stride_ob, stride_oh, stride_on,
-    TileRows, ListStart, ListStop, Keys, Masks, Extra,
+    TileRows, ListStart, ListStop, Keys, Extra,
     num_extra, num_tiles, H, qk_scale,
-    D: tl.constexpr, BM: tl.constexpr, BN: tl.constexpr, TOKEN_MODE: tl.constexpr, DOT_PRECISION: tl.constexpr,
+    D: tl.constexpr, BM: tl.constexpr, BN: tl.constexpr, DOT_PRECISION: tl.constexpr,
 ):
     tile = tl.program_id(0)
     bh = tl.program_id(1)
@@ -99,51 +120,40 @@ def _tile_attention_kernel(
         offs = j + tl.arange(0, BN)
         ok = offs < stop
         kpos = tl.load(Keys + offs, mask=ok, other=0).to(tl.int64)
-        if TOKEN_MODE:
-            bits = tl.load(Masks + offs, mask=ok, other=0)
-            allowed = ((bits[None, :] >> offs_m[:, None].to(tl.int64)) & 1) != 0
-        else:
-            allowed = ok[None, :] & row_ok[:, None]
-        acc, m_i, l_i = _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, kpos, ok,
-                                      allowed, offs_d, qk_scale, DOT_PRECISION)
-    for j in range(0, num_extra, BN):
-        offs = j + tl.arange(0, BN)
-        ok = offs < num_extra
-        kpos = tl.load(Extra + offs, mask=ok, other=0).to(tl.int64)
         acc, m_i, l_i = _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, kpos, ok,
                                       ok[None, :] & row_ok[:, None], offs_d, qk_scale, DOT_PRECISION)
+    acc, m_i, l_i = _attend_extra(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, Extra, num_extra,
+                                  row_ok, offs_d, qk_scale, BN, DOT_PRECISION)
+    _store_rows(O, acc, l_i, b, h, rows, row_ok, stride_ob, stride_oh, stride_on, offs_d)
 
-    l_i = tl.where(l_i == 0.0, 1.0, l_i)
-    out = acc / l_i[:, None]
-    tl.store(O + b * stride_ob + h * stride_oh + rows[:, None] * stride_on + offs_d[None, :],
-             out.to(O.dtype.element_ty), mask=row_ok[:, None])
+
+def _check_attention_inputs(kernel: str, q, k, v, out, tile_rows, max_tile: int | None = None) -> None:
+    """The shape and layout rules both attention kernels share (one message per broken rule)."""
+    d, bm = q.shape[-1], tile_rows.shape[1]
+    if d < 16 or d & (d - 1) or bm < 16 or bm & (bm - 1) or (max_tile is not None and bm > max_tile):
+        bound = f", tile ≤ {max_tile}" if max_tile is not None else ""
+        raise ValueError(f"{kernel}: head_dim {d} and tile size {bm} must be powers of two (≥ 16{bound})")
+    for name, x in (("q", q), ("k", k), ("v", v), ("out", out)):
+        if x.stride(-1) != 1:
+            raise ValueError(f"{kernel}: {name} must be contiguous in its last dimension")
 
 
 def tile_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torch.Tensor, tile_rows: torch.Tensor,
-                   list_start: torch.Tensor, list_stop: torch.Tensor, keys: torch.Tensor,
-                   masks: torch.Tensor | None, extra: torch.Tensor) -> None:
-    """Write the attention output of every tile's queries into ``out`` (other rows are left untouched).
+                   list_start: torch.Tensor, list_stop: torch.Tensor, keys: torch.Tensor, extra: torch.Tensor) -> None:
+    """Block-mode ``dino_topk``: write the attention output of every tile's queries into ``out``, each query over
+    its tile's whole key list (other rows are left untouched).
 
     Args:
         q, k, v, out: ``[B, H, N, D]``, last dimension contiguous, D a power of two ≥ 16.
         tile_rows: ``[num_tiles, BM]`` int32 sequence positions of each tile's queries, -1 for padding; BM a power
-            of two in 16..128 (≤ 64 in token mode).
+            of two in 16..128.
         list_start, list_stop: ``[B, num_tiles]`` int64: the tile's key list is ``keys[start:stop]``.
         keys: ``[nnz]`` int32 key sequence positions.
-        masks: ``[nnz]`` int64 membership words (bit r: tile row r attends the key) for token mode; None for block
-            mode (every row attends every listed key).
         extra: ``[E]`` int32 keys every query attends (may be empty).
     """
     b, h, n, d = q.shape
     num_tiles, bm = tile_rows.shape
-    token_mode = masks is not None
-    if token_mode and bm > MASK_BITS:
-        raise ValueError(f"tile_attention: token mode needs tiles of at most {MASK_BITS} queries, got {bm}")
-    if d < 16 or d & (d - 1) or bm < 16 or bm & (bm - 1) or bm > 128:
-        raise ValueError(f"tile_attention: head_dim {d} and tile size {bm} must be powers of two (≥ 16, tile ≤ 128)")
-    for name, x in (("q", q), ("k", k), ("v", v), ("out", out)):
-        if x.stride(-1) != 1:
-            raise ValueError(f"tile_attention: {name} must be contiguous in its last dimension")
+    _check_attention_inputs("tile_attention", q, k, v, out, tile_rows, max_tile=128)
     if num_tiles == 0:
         return
     extra_ptr = extra if extra.numel() else tile_rows  # any valid pointer; never read when num_extra == 0
@@ -152,9 +162,9 @@ def tile_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torch
         q, k, v, out,
         q.stride(0), q.stride(1), q.stride(2), k.stride(0), k.stride(1), k.stride(2),
         v.stride(0), v.stride(1), v.stride(2), out.stride(0), out.stride(1), out.stride(2),
-        tile_rows, list_start, list_stop, keys, masks if token_mode else keys, extra_ptr,
+        tile_rows, list_start, list_stop, keys, extra_ptr,
         extra.numel(), num_tiles, h, LOG2E / math.sqrt(d),
-        D=d, BM=bm, BN=64, TOKEN_MODE=token_mode, DOT_PRECISION=_dot_precision(q.dtype), **_launch(4, 3),
+        D=d, BM=bm, BN=64, DOT_PRECISION=_dot_precision(q.dtype), **_launch(4, 3),
     )
 
 
@@ -199,17 +209,9 @@ def _query_attention_kernel(
         kpos = (j // topk).to(tl.int64) * frame_len + frame_skip + local
         acc, m_i, l_i = _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, kpos, ok,
                                       own & ok[None, :], offs_d, qk_scale, DOT_PRECISION)
-    for j in range(0, num_extra, BN):
-        offs = j + offs_n
-        ok = offs < num_extra
-        kpos = tl.load(Extra + offs, mask=ok, other=0).to(tl.int64)
-        acc, m_i, l_i = _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, kpos, ok,
-                                      ok[None, :] & row_ok[:, None], offs_d, qk_scale, DOT_PRECISION)
-
-    l_i = tl.where(l_i == 0.0, 1.0, l_i)
-    out = acc / l_i[:, None]
-    tl.store(O + b * stride_ob + h * stride_oh + rows[:, None] * stride_on + offs_d[None, :],
-             out.to(O.dtype.element_ty), mask=row_ok[:, None])
+    acc, m_i, l_i = _attend_extra(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, Extra, num_extra,
+                                  row_ok, offs_d, qk_scale, BN, DOT_PRECISION)
+    _store_rows(O, acc, l_i, b, h, rows, row_ok, stride_ob, stride_oh, stride_on, offs_d)
 
 
 def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torch.Tensor, tile_rows: torch.Tensor,
@@ -231,13 +233,9 @@ def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torc
     b, h, n, d = q.shape
     num_tiles, bm = tile_rows.shape
     num_frames, topk = index.shape[2], index.shape[3]
-    if d < 16 or d & (d - 1) or bm < 16 or bm & (bm - 1):
-        raise ValueError(f"query_attention: head_dim {d} and tile size {bm} must be powers of two ≥ 16")
+    _check_attention_inputs("query_attention", q, k, v, out, tile_rows)
     if index.stride(3) != 1 or index.stride(2) != topk:
         raise ValueError("query_attention: index must be contiguous in its last two dimensions")
-    for name, x in (("q", q), ("k", k), ("v", v), ("out", out)):
-        if x.stride(-1) != 1:
-            raise ValueError(f"query_attention: {name} must be contiguous in its last dimension")
     if num_tiles == 0:
         return
     extra_ptr = extra if extra.numel() else tile_rows  # any valid pointer; never read when num_extra == 0

@@ -93,8 +93,8 @@ def test_union_lists_block_mode_matches_reference_membership(block):
     block = min(block, p)
     members, _ = reference.block_members(global_index, layout, block)
     lists = fast._block_lists(layout, block, torch.device("cpu"))
-    start, stop, keys, masks = fast.union_lists(local, lists, layout, token_mode=False)
-    assert masks is None and members.shape[1] == lists.shape[0]
+    start, stop, keys = fast.union_lists(local, lists, layout)
+    assert members.shape[1] == lists.shape[0]
     first = lists[:, 0]  # the reference numbers blocks frame-major
     reference_block = first // p * -(-p // block) + first % p // block
     assert sorted(reference_block.tolist()) == list(range(lists.shape[0]))
@@ -102,27 +102,6 @@ def test_union_lists_block_mode_matches_reference_membership(block):
         for g in range(lists.shape[0]):
             listed = keys[start[batch, g]:stop[batch, g]].long()
             assert torch.equal(listed, members[batch, reference_block[g]].nonzero().flatten())
-
-
-def test_union_lists_token_mode_bits_are_each_querys_own_keys():
-    from saf3r_kernels import fast
-
-    layout = LAYOUTS["vggt_like"]
-    s, p, topk = layout.num_frames, layout.num_patches, 2
-    local = torch.stack([torch.randperm(p)[:topk] for _ in range(s * p * s)]).view(1, s * p, s, topk)
-    tiles = fast._token_tiles(layout, 16, torch.device("cpu"))
-    assert sorted(tiles[tiles >= 0].tolist()) == list(range(s * p))  # every patch query in exactly one tile
-    start, stop, keys, masks = fast.union_lists(local, tiles, layout, token_mode=True)
-    patch_pos = layout.patch_index().flatten()
-    for t in range(tiles.shape[0]):
-        listed, bits = keys[start[0, t]:stop[0, t]].long(), masks[start[0, t]:stop[0, t]]
-        for row, query in enumerate(tiles[t].tolist()):
-            attended = listed[(bits >> row) & 1 == 1]
-            if query < 0:  # padding row
-                assert attended.numel() == 0
-            else:
-                own = (local[0, query] + (torch.arange(s) * p)[:, None]).flatten()
-                assert torch.equal(attended, patch_pos[own].sort().values)
 
 
 def test_token_tiles_are_spatially_coherent():
@@ -146,14 +125,14 @@ DINO_SPECS = [
 TOPK_CHANNELS = (16, 40, 96)  # one dot chunk, a masked partial chunk, two chunks
 
 
-def _dino_case(spec, layout, dtype, tile=16, heads=2, features=None):
+def _dino_case(spec, layout, dtype, heads=2, features=None):
     """``(error, baseline error)`` of the fast dino_topk (Triton) against the float64 oracle over the per-frame
     index the kernel used."""
     from saf3r_kernels import fast
 
     q, k, v = _qkv(layout, batch=2 if features is None else 1, heads=heads, dtype=dtype, seed=1)
     ctx = KernelContext(layout, dino_features=features)
-    out = fast.dino_topk(spec, q, k, v, ctx, tile=tile)
+    out = fast.dino_topk(spec, q, k, v, ctx)
     return _two_x(spec, layout, q, k, v, out, local_index=fast.dino_local_index(spec, q, k, ctx))
 
 
@@ -210,10 +189,9 @@ def _interpreter_cases():
         cases.append((f"dino_source_dino-{tag}",
                       lambda dtype=dtype, feats=feats: _dino_case(DinoTopK(topk=4), layout, dtype, features=feats),
                       "2x"))
-        big = TokenLayout(num_frames=2, grid=(10, 12), special_before=1)  # default 64-query tiles, several per frame
-        cases.append((f"dino_tile64-{tag}",
-                      lambda dtype=dtype: _dino_case(DinoTopK(topk=3, source="qk"), big, dtype, tile=64, heads=1),
-                      "2x"))
+        big = TokenLayout(num_frames=2, grid=(10, 12), special_before=1)  # several query tiles per frame
+        cases.append((f"dino_several_tiles-{tag}",
+                      lambda dtype=dtype: _dino_case(DinoTopK(topk=3, source="qk"), big, dtype, heads=1), "2x"))
         for with_extra in (False, True):
             for topk in (1, 3, 4):  # keys per query a multiple of the step (8), and not
                 name = f"query_attention-k{topk}{'-extra' if with_extra else ''}-{tag}"
