@@ -7,3 +7,18 @@ from pathlib import Path
 SHARED = Path(os.environ.get("SAF3R_TEST_DATA") or Path(__file__).resolve().parents[1].parent / "shared")
 KITCHEN = SHARED / "data" / "kitchen"
 SEED_PROFILES = SHARED / "reference" / "seed-profiles"
+
+
+def kitchen_photos(folder: Path, count: int) -> Path:
+    """The first ``count`` kitchen photos (by name) copied into ``folder``, made if missing; skips the calling test,
+    naming the folder, when the photos are not there."""
+    import shutil
+
+    import pytest
+
+    if not KITCHEN.is_dir():
+        pytest.skip(f"test photos not found at {KITCHEN} (set SAF3R_TEST_DATA)")
+    folder.mkdir(parents=True, exist_ok=True)
+    for path in sorted(KITCHEN.glob("*.jpg"))[:count]:
+        shutil.copy(path, folder / path.name)
+    return folder

@@ -23,13 +23,7 @@ requires_da3 = pytest.mark.skipif(not da3_available(), reason="needs depth-anyth
 
 @pytest.fixture
 def photos(tmp_path):
-    if not shared_data.KITCHEN.is_dir():
-        pytest.skip(f"test photos not found at {shared_data.KITCHEN} (set SAF3R_TEST_DATA)")
-    folder = tmp_path / "photos"
-    folder.mkdir()
-    for path in sorted(shared_data.KITCHEN.glob("*.jpg"))[:2]:
-        (folder / path.name).write_bytes(path.read_bytes())
-    return folder
+    return shared_data.kitchen_photos(tmp_path / "photos", 2)
 
 
 def run_args(photos, out):

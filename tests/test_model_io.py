@@ -11,7 +11,6 @@
 """
 import importlib
 import json
-import shutil
 from pathlib import Path
 
 import numpy as np
@@ -31,7 +30,6 @@ from saf3r_pi3.adapter import Pi3Adapter
 from saf3r_vggt.adapter import VGGTAdapter
 import shared_data
 
-KITCHEN = shared_data.KITCHEN
 pytestmark = pytest.mark.filterwarnings("ignore:`torch.cuda.amp.autocast:FutureWarning")
 
 
@@ -49,12 +47,7 @@ LOADER_HINT = "pip install torchvision opencv-python-headless (the upstream imag
 
 @pytest.fixture(scope="module")
 def kitchen(tmp_path_factory) -> Path:
-    if not KITCHEN.is_dir():
-        pytest.skip(f"test photos not found at {KITCHEN}")
-    folder = tmp_path_factory.mktemp("kitchen")
-    for path in sorted(KITCHEN.glob("*.jpg"))[:3]:
-        shutil.copy(path, folder / path.name)
-    return folder
+    return shared_data.kitchen_photos(tmp_path_factory.mktemp("kitchen"), 3)
 
 
 @pytest.fixture(scope="module")

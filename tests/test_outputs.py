@@ -1,7 +1,6 @@
 """The one output rule (saf3r_adapters.running.outputs) and every writing command under it: nothing saf3r did not write is
 deleted, inputs are never written over, missing parents are created, a failure leaves the target as it was."""
 import json
-import shutil
 from pathlib import Path
 
 import pytest
@@ -13,7 +12,6 @@ from saf3r_adapters.core.profile import Profile
 from saf3r_kernels import Dense, Stride
 import shared_data
 
-KITCHEN = shared_data.KITCHEN
 
 
 def tree(folder: Path) -> dict[str, str]:
@@ -152,14 +150,8 @@ def run_cli(capsys, *argv):
 
 @pytest.fixture
 def photos(tmp_path):
-    if not KITCHEN.is_dir():
-        pytest.skip(f"test photos not found at {KITCHEN}")
     pytest.importorskip("depth_anything_3", reason="DA3-small runs need: pip install depth-anything-3 --no-deps")
-    folder = tmp_path / "ow2"
-    folder.mkdir()
-    for path in sorted(KITCHEN.glob("*.jpg"))[:2]:
-        shutil.copy(path, folder / path.name)
-    return folder
+    return shared_data.kitchen_photos(tmp_path / "ow2", 2)
 
 
 RUN = ["run", "--model", "da3-small", "--weights", "random", "--process-res", "70", "--device", "cpu", "--quiet"]

@@ -4,7 +4,6 @@ uneven shards, batch 2) and through `saf3r run` across two torchrun "nodes"."""
 import importlib.util
 import json
 import os
-import shutil
 import socket
 import subprocess
 import sys
@@ -16,6 +15,7 @@ import torch
 import torch.distributed as dist
 
 import parallel_cases
+import shared_data
 import saf3r_adapters as saf3r
 from saf3r_adapters import Profile, Saf3rError
 from saf3r_adapters.cli.commands.run import without_option
@@ -23,7 +23,6 @@ from saf3r_adapters.running.parallel import FrameShard, assign_heads, qk_index_s
 from saf3r_kernels import Dense, DinoTopK, Skip, Stride, TokenLayout
 
 REPO = Path(__file__).resolve().parents[1]
-KITCHEN = REPO.parent / "shared" / "data" / "kitchen"
 
 
 def free_port() -> int:
@@ -156,15 +155,10 @@ def test_outputs_equal_the_single_process_run_on_4_and_2_ranks():
 # ---- saf3r run under torchrun, two nodes ---------------------------------------------------------------------------------
 def test_run_cli_across_two_torchrun_nodes_matches_one_process(tmp_path):
     pytest.importorskip("depth_anything_3")
-    if not KITCHEN.is_dir():
-        pytest.skip(f"test photos not found at {KITCHEN}")
     from saf3r_adapters.cli import main
     from saf3r_da3.adapter import DA3Adapter
 
-    images = tmp_path / "images"
-    images.mkdir()
-    for path in sorted(KITCHEN.glob("*.jpg"))[:3]:
-        shutil.copy(path, images / path.name)
+    images = shared_data.kitchen_photos(tmp_path / "images", 3)
     torch.manual_seed(0)
     weights = tmp_path / "da3-small.pt"
     torch.save(DA3Adapter().build("da3-small", "random").state_dict(), weights)

@@ -1,7 +1,6 @@
 """The same command gives the same numbers on CPU: `saf3r run` and `saf3r profile` with random-init DA3-small, twice
 with the default seed (identical), and once with another seed (different, so the comparison can fail)."""
 import json
-import shutil
 
 import numpy as np
 import pytest
@@ -15,12 +14,7 @@ pytest.importorskip("depth_anything_3", reason="DA3-small runs need: pip install
 
 @pytest.fixture(scope="module")
 def photos(tmp_path_factory):
-    if not shared_data.KITCHEN.is_dir():
-        pytest.skip(f"test photos not found at {shared_data.KITCHEN} (set SAF3R_TEST_DATA)")
-    folder = tmp_path_factory.mktemp("photos")
-    for path in sorted(shared_data.KITCHEN.glob("*.jpg"))[:3]:
-        shutil.copy(path, folder / path.name)
-    return folder
+    return shared_data.kitchen_photos(tmp_path_factory.mktemp("photos"), 3)
 
 
 def run_once(photos, out, *extra):

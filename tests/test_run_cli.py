@@ -2,7 +2,6 @@
 clear message and nothing written, and the benchmark readers on tiny datasets written in their layouts."""
 import gzip
 import json
-import shutil
 from pathlib import Path
 
 import numpy as np
@@ -17,7 +16,6 @@ from saf3r_adapters.evaluation.demo_scene import render_demo_scene
 from saf3r_adapters.kit.prediction import Prediction, invert_rigid, unproject_depth
 import shared_data
 
-KITCHEN = shared_data.KITCHEN
 
 
 def needs_da3():
@@ -26,13 +24,7 @@ def needs_da3():
 
 @pytest.fixture
 def kitchen(tmp_path):
-    if not KITCHEN.is_dir():
-        pytest.skip(f"test photos not found at {KITCHEN}")
-    folder = tmp_path / "images"
-    folder.mkdir()
-    for path in sorted(KITCHEN.glob("*.jpg"))[:3]:
-        shutil.copy(path, folder / path.name)
-    return folder
+    return shared_data.kitchen_photos(tmp_path / "images", 3)
 
 
 def run_cli(capsys, *argv):
