@@ -20,6 +20,8 @@ from pathlib import Path
 import torch
 import torch.distributed as dist
 
+from bench_env import card  # benchmarks/ is on sys.path: these run as scripts
+
 FRAMES_PER_GPU = 500
 CONFIGS = ("saf3r", "dense", "dense-ring", "single-saf3r", "single-dense")
 PROFILE_OF = {"saf3r": "saf3r", "dense": "dense", "dense-ring": "dense", "single-saf3r": "saf3r",
@@ -168,12 +170,9 @@ def environment(args, parallel) -> dict:
             "precision": ("fp32" if args.dtype == torch.float32 else
                           f"fp32 weights, {str(args.dtype).replace('torch.', '')} autocast"),
             "image_hw": list(args.image_hw), "nodes": int(os.environ.get("GROUP_WORLD_SIZE", "1"))}
+    meta.update(card(args.device))
     if args.device.type == "cuda":
-        props = torch.cuda.get_device_properties(args.device)
-        meta.update(card=props.name, memory_bytes=props.total_memory, cuda=torch.version.cuda,
-                    nccl=".".join(map(str, torch.cuda.nccl.version())))
-    else:
-        meta["card"] = f"CPU ({platform.processor() or platform.machine()})"
+        meta["nccl"] = ".".join(map(str, torch.cuda.nccl.version()))
     return meta
 
 

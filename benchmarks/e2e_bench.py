@@ -18,6 +18,8 @@ from pathlib import Path
 import torch
 from torch import nn
 
+from bench_env import card  # benchmarks/ is on sys.path: these run as scripts
+
 MODELS = ("vggt", "pi3", "da3-giant")
 """Models benchmarked; each runs at its adapter's ``reference_image_hw`` (the model's preprocessing of 4:3 photos)."""
 TINY_IMAGE_HW = (56, 84)
@@ -470,17 +472,7 @@ def environment(args) -> dict:
             "precision": ("fp32 weights and compute" if args.dtype == torch.float32 else
                           f"fp32 weights, {str(args.dtype).replace('torch.', '')} autocast"),
             "lean_dtype": None if args.no_lean else str(args.lean_dtype)}
-    if device.type == "cuda":
-        props = torch.cuda.get_device_properties(device)
-        meta.update(card=props.name, memory_bytes=props.total_memory, cuda=torch.version.cuda)
-        try:
-            import triton
-
-            meta["triton"] = triton.__version__
-        except ImportError:
-            meta["triton"] = None
-    else:
-        meta["card"] = f"CPU ({platform.processor() or platform.machine()})"
+    meta.update(card(device))
     return meta
 
 
