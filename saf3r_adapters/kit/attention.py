@@ -53,7 +53,7 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
             return q, k
 
         if not chunked:
-            out = attend(*prepare(q_all, k_all), v)
+            out = attend(*prepare(q_all, k_all), v).transpose(1, 2).reshape(b, n, c)
         else:
             step = heads_per_chunk(heads, n, head_dim, b)
             out = torch.empty(b, n, heads, head_dim, dtype=v.dtype, device=v.device)
@@ -63,8 +63,6 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
                 out[:, :, chunk] = attend(q, k, v[:, chunk], heads=chunk).transpose(1, 2)
                 del q, k
             out = out.reshape(b, n, c)
-            return attn.proj_drop(attn.proj(out))
-        out = out.transpose(1, 2).reshape(b, n, c)
         return attn.proj_drop(attn.proj(out))
 
     return forward
