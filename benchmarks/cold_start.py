@@ -1,10 +1,13 @@
 """Cold-process cost of saf3r's kernels: what a user's first forward pays, in fresh processes.
 
-Per model, two child processes share one Triton cache folder (``TRITON_CACHE_DIR``):
+Per model, three child processes share one Triton cache folder (``TRITON_CACHE_DIR``):
 
-1. ``empty cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
-   then dense twice (for reference: dense compiles nothing, but pays CUDA/cuBLAS start-up in its first call too).
-2. ``warm cache, new S``: a new process at ``--frames[1]``, the cache filled by process 1: saf3r twice, dense twice.
+1. ``empty_cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
+   then dense twice.
+2. ``warm_cache_new_s``: a new process at ``--frames[1]``, the cache filled by process 1: saf3r twice, dense twice.
+3. ``warm_cache_dense_first``: a new process at ``--frames[1]``: dense twice, then saf3r twice. Its dense pays
+   what any first forward in a process pays (CUDA module loading, cuBLAS/cuDNN handles, the allocator growing its
+   pool); its saf3r's first/second is then what saf3r itself adds in a new process.
 
 Reported per process and configuration: the first and second forward's latency (CUDA events, after a
 synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; the number of
@@ -57,7 +60,7 @@ def child(args) -> dict:
         # Host time too: compilation happens on the host while the GPU waits, and events measure it as well.
         return {"event_s": start.elapsed_time(end) / 1e3, "host_s": time.perf_counter() - host}
 
-    for label in ("saf3r", "dense"):
+    for label in args.order.split(","):
         handle = saf3r.patch(model, profile, adapter=adapter) if label == "saf3r" else nullcontext()
         with handle:
             first, second = forward(), forward()
@@ -75,6 +78,7 @@ def main(argv=None) -> int:
     parser.add_argument("--upstream-path", nargs="*", default=[])
     parser.add_argument("--model", help=argparse.SUPPRESS)
     parser.add_argument("--child-frames", type=int, help=argparse.SUPPRESS)
+    parser.add_argument("--order", default="saf3r,dense", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.model:
         print(json.dumps(child(args)), flush=True)
@@ -85,10 +89,13 @@ def main(argv=None) -> int:
         cache = tempfile.mkdtemp(prefix=f"triton-cache-{model}-")
         env = {**os.environ, "TRITON_CACHE_DIR": cache}
         runs = {}
-        for name, frames in (("empty_cache", args.frames[0]), ("warm_cache_new_s", args.frames[1])):
+        for name, frames, order in (("empty_cache", args.frames[0], "saf3r,dense"),
+                                    ("warm_cache_new_s", args.frames[1], "saf3r,dense"),
+                                    ("warm_cache_dense_first", args.frames[1], "dense,saf3r")):
             started = time.perf_counter()
             proc = subprocess.run([sys.executable, __file__, "--model", model, "--child-frames", str(frames),
-                                   "--profile", args.profile, "--upstream-path", *args.upstream_path],
+                                   "--order", order, "--profile", args.profile,
+                                   "--upstream-path", *args.upstream_path],
                                   env=env, capture_output=True, text=True)
             if proc.returncode != 0:
                 runs[name] = {"error": proc.stderr.strip().splitlines()[-1] if proc.stderr.strip() else "failed"}
@@ -96,6 +103,7 @@ def main(argv=None) -> int:
                 break
             runs[name] = json.loads(proc.stdout.strip().splitlines()[-1])
             runs[name]["process_s"] = time.perf_counter() - started
+            runs[name]["order"] = order
             runs[name]["cached_kernels"] = sum(1 for p in Path(cache).rglob("*.cubin"))
         if "saf3r" in runs.get("empty_cache", {}):
             first = runs["empty_cache"]["saf3r"]

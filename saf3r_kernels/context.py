@@ -13,7 +13,8 @@ class KernelContext:
 
     ``dino_features``: ``[B, S, P, C]`` patch features from the adapter's DINO tap, in global-block frame order,
     or None when the model's DINO tap did not fire (then ``dino_topk`` heads with ``source="dino"`` fail loudly).
-    Per-input index tensors (DINO Top-K) are cached here. Between the layers that read them the patch parks the
+    Per-input index tensors (DINO Top-K) are cached here (:meth:`cached`), and so are the layout's key sets
+    (:meth:`keys`), so that nothing of one input stays on the device after its forward. Between the layers that read them the patch parks the
     large ones in pinned host memory (:meth:`park`; the next :meth:`cached` brings them back), so they do not add
     to the peak of the frame blocks in between; it drops them (:meth:`release`) after the last such layer.
     """
@@ -26,6 +27,16 @@ class KernelContext:
         self.dino_features = dino_features
         self._cache: dict[Hashable, object] = {}
         self._parked: dict[Hashable, torch.device] = {}
+        self._keys: dict[Hashable, torch.Tensor] = {}
+
+    def keys(self, key: Hashable, build: Callable[[], torch.Tensor]) -> torch.Tensor:
+        """A tensor that depends on the layout only (static key sets, special-token positions, query tiles), built
+        on first use and kept for this input's layers (O(N) entries; :meth:`park` and :meth:`release` leave it).
+        Why not a module-level cache: it would keep every layout's tensors on the device after its forward, into the
+        model's heads (a peak above dense) and across frame counts."""
+        if key not in self._keys:
+            self._keys[key] = build()
+        return self._keys[key]
 
     def cached(self, key: Hashable, build: Callable[[], object]):
         if key not in self._cache:

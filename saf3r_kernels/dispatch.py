@@ -89,9 +89,9 @@ def run_layer(plan: LayerPlan, q: torch.Tensor, k: torch.Tensor, v: torch.Tensor
         ``[B, H, N, D]`` in v's dtype, head h computed by ``plan.specs[heads][h]``.
 
     An all-dense plan calls SDPA exactly as the upstream attention does (bitwise the same output). Otherwise each
-    group runs on views of q/k/v, one run of consecutive heads at a time, with q and k cast to v's dtype per run:
-    under autocast, LayerNorm q/k norms return fp32, and a run-sized cast (instead of SDPA's whole-tensor one) keeps
-    the peak memory below the dense layer's.
+    group runs on views of q/k/v, one run of consecutive heads at a time (at most half the heads,
+    :func:`split_runs`), with q and k cast to v's dtype per run: under autocast, LayerNorm q/k norms return fp32, and
+    run-sized casts (instead of SDPA's whole-tensor ones) keep the peak memory below the dense layer's.
     """
     plan = plan.heads(heads)
     if q.shape[1] != plan.num_heads:
@@ -102,8 +102,22 @@ def run_layer(plan: LayerPlan, q: torch.Tensor, k: torch.Tensor, v: torch.Tensor
     if plan.is_dense:
         return F.scaled_dot_product_attention(q, k, v)
     out = torch.empty_like(v)
+    widest = max(1, -(-plan.num_heads // 2))
     for group in plan.groups:
         fn = implementation(group.spec.kind, q, backend)
-        for run in group.runs:
+        for run in split_runs(group.runs, widest):
             out[:, run] = fn(group.spec, q[:, run].to(v.dtype), k[:, run].to(v.dtype), v[:, run], ctx)
     return out
+
+
+def split_runs(runs: Sequence[slice], widest: int) -> list[slice]:
+    """``runs`` cut into runs of at most ``widest`` heads.
+
+    Why: while a run is computed, ``out`` (one bf16 q's worth), the run's q/k casts and its result are alive, i.e.
+    1 + 3·w of a q for a run of a share w of the heads; dense SDPA holds 3 (its q/k casts and output). Runs of at
+    most half the heads keep a patched layer at 2.5 or less, where a whole-layer run would hold 4.
+    """
+    cut = []
+    for run in runs:
+        cut += [slice(start, min(run.stop, start + widest)) for start in range(run.start, run.stop, widest)]
+    return cut

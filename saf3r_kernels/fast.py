@@ -5,8 +5,8 @@ head group ``q, k, v [B, Hg, N, D]`` (every head of the group shares the spec) �
 
 - Shared-key kinds (``stride``, ``anchor_frame``, ``qprobe_topk``): the kept keys are gathered once for the whole
   group (or taken as a strided/sliced view when they are one) and every head runs in one dense SDPA (flash) call on
-  the compact K/V. Static key sets are cached per layout and q-probe is the reference's (scores of all heads of
-  the group in one chunked fp32 pass, see :mod:`saf3r_kernels.indices`).
+  the compact K/V. Static key sets are cached per input (``KernelContext.keys``) and q-probe is the reference's
+  (scores of all heads of the group in one chunked fp32 pass, see :mod:`saf3r_kernels.indices`).
 - ``own_frame``: a reshape of the frames onto the SDPA batch dimension (no N×N mask).
 - ``broadcast_anchor``: the anchor's T×T attention map, then one batched matmul over all frames.
 - ``dino_topk`` (Triton, :mod:`saf3r_kernels.triton_dino`): token mode gives each patch query its own per-frame
@@ -18,7 +18,6 @@ Everything but ``dino_topk`` is plain PyTorch and runs on any device (tests call
 from __future__ import annotations
 
 import math
-from functools import lru_cache
 
 import torch
 import torch.nn.functional as F
@@ -53,7 +52,7 @@ def shared_keys(spec: Stride | AnchorFrame, q, k, v, ctx: KernelContext):
     view = _key_view(spec, ctx.layout)
     if view is not None:
         return F.scaled_dot_product_attention(q, k[:, :, view], v[:, :, view])
-    index = indices.static_keys(spec, ctx.layout, q.device)
+    index = indices.static_keys_for(spec, ctx, q.device)
     return F.scaled_dot_product_attention(q, k.index_select(2, index), v.index_select(2, index))
 
 
@@ -100,7 +99,6 @@ def broadcast_anchor(spec: BroadcastAnchor, q, k, v, ctx: KernelContext):
 
 
 # ---- dino_topk ---------------------------------------------------------------------------------------------------
-@lru_cache(maxsize=64)
 def _token_tiles(layout: TokenLayout, tile: int, device: torch.device) -> torch.Tensor:
     """``[S·ceil(P/tile), tile]`` patch ids (``frame·P + patch``, -1 = padding) of spatially coherent tiles: each
     frame's patches in raster order of th×tw sub-blocks (th·tw = tile: 4×4 for 16, 8×8 for 64), cut into runs of
@@ -114,13 +112,11 @@ def _token_tiles(layout: TokenLayout, tile: int, device: torch.device) -> torch.
     return _runs(perm, layout, tile).to(device)
 
 
-@lru_cache(maxsize=64)
 def _query_tiles(layout: TokenLayout, device: torch.device) -> torch.Tensor:
     """int32 :func:`_token_tiles` of :data:`triton_dino.QUERY_TILE` patch queries, for the token-mode kernel."""
     return _token_tiles(layout, triton_dino.QUERY_TILE, device).to(torch.int32)
 
 
-@lru_cache(maxsize=64)
 def _block_lists(layout: TokenLayout, block: int, device: torch.device) -> torch.Tensor:
     """``[S·ceil(P/block), block]`` patch ids of the ``block``-wise mode's blocks (consecutive patches)."""
     return _runs(torch.arange(layout.num_patches), layout, block).to(device)
@@ -223,7 +219,7 @@ def dino_lists(spec: DinoTopK, q, k, ctx: KernelContext):
     def build():
         local_index = dino_local_index(spec, q, k, ctx)
         block = min(spec.block, lay.num_patches)  # a block never spans frames
-        members = _block_lists(lay, block, q.device)
+        members = _block_lists(lay, block, q.device)  # built once: the lists are cached per input
         height, pieces = _block_tiles(block)
         tiles = torch.nn.functional.pad(members, (0, height * pieces - block), value=-1).view(-1, height)
         tile_list = torch.arange(members.shape[0], device=q.device).repeat_interleave(pieces)
@@ -240,7 +236,7 @@ def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
     memory beyond the index). Block mode: :func:`triton_dino.tile_attention` over each block's union list."""
     lay = ctx.layout
     out = torch.empty_like(v)
-    special = _special(lay, q.device)
+    special = ctx.keys("special", lambda: lay.special_index(q.device))
     if special.numel():
         keys = slice(None, None, spec.special_stride)
         out.index_copy_(2, special, F.scaled_dot_product_attention(q.index_select(2, special), k[:, :, keys],
@@ -248,18 +244,13 @@ def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
     extra = special.to(torch.int32) if spec.keep_special else special.new_empty(0, dtype=torch.int32)
     if spec.mode == "token":
         index = dino_local_index(spec, q, k, ctx)
-        tiles = _query_tiles(lay, q.device)
+        tiles = ctx.keys("query_tiles", lambda: _query_tiles(lay, q.device))
         triton_dino.query_attention(q, k, v, out, tiles, index, lay.num_patches, lay.tokens_per_frame,
                                     lay.special_before, extra)
         return out
     tile_rows, start, stop, keys = dino_lists(spec, q, k, ctx)
     triton_dino.tile_attention(q, k, v, out, tile_rows, start, stop, keys, extra)
     return out
-
-
-@lru_cache(maxsize=64)
-def _special(layout: TokenLayout, device: torch.device) -> torch.Tensor:
-    return layout.special_index(device)
 
 
 # ---- registration ------------------------------------------------------------------------------------------------

@@ -1,8 +1,6 @@
 """Key selection shared by the reference and fast kernels: static key sets, q-probe scores, per-frame Top-K."""
 from __future__ import annotations
 
-from functools import lru_cache
-
 import torch
 
 from .layout import TokenLayout
@@ -13,10 +11,9 @@ TOPK_CHUNK_BYTES = 1 << 28
 QPROBE_CHUNK = 1 << 16
 """Keys per fp32 scoring chunk of q-probe (bounds the fp32 copy of k)."""
 
-# The key sets below depend on the layout only: cached across inputs and layers (read-only tensors).
+# The key sets below depend on the layout only: callers cache them per input (KernelContext.keys).
 
 
-@lru_cache(maxsize=64)
 def extra_keys(layout: TokenLayout, keep_special: bool, keep_anchor: bool, device) -> torch.Tensor:
     """Sorted, unique positions of the kept special tokens and / or anchor frame."""
     parts = [torch.empty(0, dtype=torch.long, device=device)]
@@ -27,7 +24,6 @@ def extra_keys(layout: TokenLayout, keep_special: bool, keep_anchor: bool, devic
     return torch.unique(torch.cat(parts))
 
 
-@lru_cache(maxsize=64)
 def static_keys(spec: Stride | AnchorFrame, layout: TokenLayout, device) -> torch.Tensor:
     """Sorted, unique key positions ``[L]`` of a kind whose key set depends on the layout only."""
     if isinstance(spec, Stride):
@@ -41,6 +37,17 @@ def static_keys(spec: Stride | AnchorFrame, layout: TokenLayout, device) -> torc
     return torch.unique(torch.cat([own, extra]))  # sorted
 
 
+def static_keys_for(spec: Stride | AnchorFrame, ctx, device) -> torch.Tensor:
+    """:func:`static_keys` of ``ctx``'s layout, built once per input (``ctx``: the :class:`KernelContext`)."""
+    return ctx.keys(("static_keys", spec), lambda: static_keys(spec, ctx.layout, device))
+
+
+def extra_keys_for(spec: QProbeTopK, ctx, device) -> torch.Tensor:
+    """:func:`extra_keys` of a q-probe spec on ``ctx``'s layout, built once per input."""
+    return ctx.keys(("extra_keys", spec.keep_special, spec.keep_anchor),
+                    lambda: extra_keys(ctx.layout, spec.keep_special, spec.keep_anchor, device))
+
+
 def qprobe_scores(q: torch.Tensor, k: torch.Tensor) -> torch.Tensor:
     """``[B, H, N]`` key scores q̄·k with q̄ the mean query of each head: exactly the column mean of QKᵀ (fp32),
     in key chunks so no fp32 copy of q or k is made."""
@@ -52,13 +59,16 @@ def qprobe_scores(q: torch.Tensor, k: torch.Tensor) -> torch.Tensor:
     return scores
 
 
-def qprobe_keys(spec: QProbeTopK, q: torch.Tensor, k: torch.Tensor, layout: TokenLayout) -> torch.Tensor:
-    """``[B, H, L]`` kept key positions per head: the top q̄·k keys plus the kept special / anchor tokens.
+def qprobe_keys(spec: QProbeTopK, q: torch.Tensor, k: torch.Tensor, layout: TokenLayout,
+                extra: torch.Tensor | None = None) -> torch.Tensor:
+    """``[B, H, L]`` kept key positions per head: the top q̄·k keys plus the kept special / anchor tokens
+    (``extra``: their :func:`extra_keys`, computed here when not given).
 
     Extra tokens are forced in by an infinite score, so every head keeps the same number L of distinct keys.
     """
     scores = qprobe_scores(q, k)
-    extra = extra_keys(layout, spec.keep_special, spec.keep_anchor, q.device)
+    if extra is None:
+        extra = extra_keys(layout, spec.keep_special, spec.keep_anchor, q.device)
     if extra.numel():
         scores[..., extra] = float("inf")
     num_keys = min(layout.num_tokens, spec.num_selected(layout) + extra.numel())

@@ -34,12 +34,12 @@ def skip(spec: Skip, q, k, v, ctx):
 
 
 def shared_keys(spec: Stride | AnchorFrame, q, k, v, ctx: KernelContext):
-    index = indices.static_keys(spec, ctx.layout, q.device)
+    index = indices.static_keys_for(spec, ctx, q.device)
     return F.scaled_dot_product_attention(q, gather_keys(k, index), gather_keys(v, index))
 
 
 def qprobe_topk(spec: QProbeTopK, q, k, v, ctx: KernelContext):
-    index = indices.qprobe_keys(spec, q, k, ctx.layout)
+    index = indices.qprobe_keys(spec, q, k, ctx.layout, indices.extra_keys_for(spec, ctx, q.device))
     return F.scaled_dot_product_attention(q, gather_keys(k, index), gather_keys(v, index))
 
 

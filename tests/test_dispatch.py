@@ -97,3 +97,45 @@ def test_fast_backend_on_cpu_tensors_is_an_error():
     q, k, v, _ = qkv(2)
     with pytest.raises(ValueError, match="backend 'fast' needs CUDA tensors"):
         run_layer(LayerPlan([Stride(2)] * 2), q, k, v, KernelContext(LAYOUT), backend="fast")
+
+
+def test_runs_are_cut_to_at_most_half_the_heads():
+    from saf3r_kernels.dispatch import split_runs
+
+    assert split_runs([slice(0, 16)], 8) == [slice(0, 8), slice(8, 16)]
+    assert split_runs([slice(0, 3), slice(5, 12)], 4) == [slice(0, 3), slice(5, 9), slice(9, 12)]
+    assert split_runs([slice(2, 3)], 1) == [slice(2, 3)]
+
+
+def test_a_layer_of_one_kind_calls_its_kernel_on_half_the_heads_at_a_time(monkeypatch):
+    # Memory: a whole-layer run would hold out, the run's q/k casts and its result at once (above dense SDPA).
+    from saf3r_kernels import dispatch
+
+    widths, reference = [], dispatch.implementation
+
+    def recording(kind, tensor, backend):
+        fn = reference(kind, tensor, backend)
+        return lambda spec, q, k, v, ctx: widths.append(q.shape[1]) or fn(spec, q, k, v, ctx)
+
+    monkeypatch.setattr(dispatch, "implementation", recording)
+    q, k, v, dino = qkv(5)
+    plan = LayerPlan([Stride(3)] * 5)
+    out = run_layer(plan, q, k, v, KernelContext(LAYOUT, dino), backend="reference")
+    assert widths == [3, 2]
+    monkeypatch.setattr(dispatch, "implementation", reference)
+    whole = reference("stride", q, "reference")(Stride(3), q, k, v, KernelContext(LAYOUT, dino))
+    torch.testing.assert_close(out, whole, rtol=0, atol=0)
+
+
+def test_layout_key_sets_live_in_the_input_context():
+    # Nothing of one input may stay on the device after its forward (a module-level cache would).
+    ctx = KernelContext(LAYOUT)
+    q, k, v, _ = qkv(2)
+    run_layer(LayerPlan([Stride(3, keep_anchor=True), QProbeTopK(topk=9)]), q, k, v, ctx, backend="reference")
+    assert {key[0] if isinstance(key, tuple) else key for key in ctx._keys} == {"static_keys", "extra_keys"}
+    built = dict(ctx._keys)
+    run_layer(LayerPlan([Stride(3, keep_anchor=True), QProbeTopK(topk=9)]), q, k, v, ctx, backend="reference")
+    assert all(ctx._keys[key] is built[key] for key in built)  # built once per input
+    ctx.park()
+    ctx.release()
+    assert ctx._keys.keys() == built.keys()

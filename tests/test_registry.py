@@ -334,7 +334,9 @@ def test_a_plugin_kind_that_needs_dino_features_gets_the_tap(restore_kinds, toy_
     FeatureReader.seen.clear()
     with saf3r.patch(toy_model, saf3r.uniform_profile(toy_model, "toy_feature_reader")):
         toy_model(IMAGES)
-    assert len(FeatureReader.seen) == 2 and all(f is not None for f in FeatureReader.seen)
+    layers = len(toy_registry.resolve(toy_model).global_sites(toy_model))
+    # once per layer and run of heads (at most half a layer's heads per call: saf3r_kernels.dispatch.split_runs)
+    assert len(FeatureReader.seen) == 2 * layers and all(f is not None for f in FeatureReader.seen)
     # and no tap without a spec that asks for one
     FeatureReader.seen.clear()
     with saf3r.patch(toy_model, saf3r.uniform_profile(toy_model, "dense")):
