@@ -64,3 +64,11 @@ class KernelContext:
         """Drop the cached indices (their memory goes back to the allocator once no kernel holds them)."""
         self._cache.clear()
         self._parked.clear()
+
+    def close(self) -> None:
+        """Drop everything this input's layers shared: indices, key sets and DINO features. The patch calls it
+        after the last global layer, so that nothing of saf3r's is alive in the rest of the forward (a model's
+        peak can be there: DA3's backbone gathers its layer outputs after its last global block)."""
+        self.release()
+        self._keys.clear()
+        self.dino_features = None

@@ -54,7 +54,8 @@ def test_the_per_input_index_is_released_after_the_last_layer_that_reads_it(toy_
                       layers=[[DinoTopK(topk=2, source="qk"), Stride(stride=2)], [Stride(stride=2)] * 2])
     with saf3r.patch(toy_model, profile):
         toy_model(torch.randn(1, 3, 3, 8, 12))
-    assert cache_sizes == [1, 0] and released == [1]
+    # released after layer 0 (the last reader, holding the index), then closed after the last layer (nothing left)
+    assert cache_sizes == [1, 0] and released == [1, 0]
 
 
 def test_head_groups_run_on_views_of_consecutive_heads():
@@ -84,3 +85,34 @@ def test_lean_attention_chunks_every_layer_and_changes_no_output(toy_registry, t
         lean = toy_model(images)
     assert calls == [slice(0, 1), slice(1, 2)] * 2  # every layer, a head at a time
     assert torch.allclose(lean, whole, rtol=1e-6, atol=1e-6)
+
+
+def test_nothing_of_saf3r_stays_alive_after_the_last_global_layer(toy_registry, toy_model, monkeypatch):
+    """Index, key sets and DINO features are dropped after the last global layer: a model's peak can come later
+    (DA3's backbone gathers its layer outputs after its last global block)."""
+    import torch
+
+    from saf3r_adapters.core import patching
+    from saf3r_adapters.core.profile import Profile
+    from saf3r_kernels import DinoTopK, Stride
+
+    contexts, held = [], []
+    real_run_layer = patching.run_layer
+
+    def spy(plan, q, k, v, ctx, backend, **chunk):
+        contexts.append(ctx)
+        return real_run_layer(plan, q, k, v, ctx, backend, **chunk)
+
+    monkeypatch.setattr(patching, "run_layer", spy)
+    profile = Profile(adapter="toy", model="toy-tiny", num_heads=2,
+                      layers=[[DinoTopK(topk=2, source="dino"), Stride(stride=2, keep_anchor=True)],
+                              [Stride(stride=2, keep_anchor=True)] * 2])
+    handle = saf3r.patch(toy_model, profile)
+    last = handle.sites[-1].module
+    last.register_forward_hook(lambda m, a, o: held.append((dict(contexts[-1]._keys), contexts[-1].dino_features,
+                                                            dict(contexts[-1]._cache))))
+    with handle:
+        toy_model(torch.randn(1, 3, 3, 8, 12))
+    assert len(set(map(id, contexts))) == 1
+    assert held == [({}, None, {})]
+    assert contexts[0].layout is not None  # the layout stays: the patch reads it after the forward

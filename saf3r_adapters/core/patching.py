@@ -67,6 +67,7 @@ class PatchHandle:
         index_layers = [site.layer for site in self.sites
                         if any(spec.needs_dino_index for spec in self.profile.layers[site.layer])]
         self._last_index_layer = max(index_layers, default=None)
+        self._last_layer = max(site.layer for site in self.sites)
         for site in self.sites:
             if "forward" in site.module.__dict__:
                 raise Saf3rError(f"{site.path}: its forward is already replaced on this instance (another patch?)")
@@ -123,6 +124,7 @@ class PatchHandle:
     def _attend_fn(self, plan: LayerPlan, site):
         reads_index = any(spec.needs_dino_index for spec in plan.specs)
         last_index_layer = site.layer == self._last_index_layer
+        last_layer = site.layer == self._last_layer
 
         def attend(q, k, v, heads: slice = slice(None)):
             context = self._require_context()
@@ -130,8 +132,11 @@ class PatchHandle:
                 out = run_layer(plan, q, k, v, context, self.backend, heads=heads)
             except ValueError as exc:
                 raise Saf3rError(f"{site.path} (global layer {site.layer}): {exc}") from None
-            if reads_index and heads.stop in (None, plan.num_heads):  # the layer's last head chunk has run
-                context.release() if last_index_layer else context.park()
+            if heads.stop in (None, plan.num_heads):  # the layer's last head chunk has run
+                if last_layer:
+                    context.close()
+                elif reads_index:
+                    context.release() if last_index_layer else context.park()
             return out
 
         # The layers that read the per-input index hold more than the dense layer would: they prepare and attend
