@@ -384,3 +384,47 @@ def test_build_offline_hub_weights(monkeypatch, tmp_path):
     monkeypatch.setattr(huggingface_hub.constants, "HF_HUB_CACHE", str(tmp_path))
     with pytest.raises(Saf3rError, match="depth-anything/DA3-SMALL.*cannot be reached"):
         ADAPTER.build("da3-small", "depth-anything/DA3-SMALL")
+
+
+# ---- lean path ------------------------------------------------------------------------------------------------------
+def test_lean_path_changes_no_output_and_restores_exactly(tiny, tiny_ref):
+    x, ref = tiny_ref
+    vit = tiny.backbone.pretrained
+    handle = ADAPTER.lean_path(tiny)
+    assert handle.active and "get_intermediate_layers" in vars(vit)
+    with pytest.raises(Saf3rError, match="already runs the lean path"):
+        ADAPTER.lean_path(tiny)
+    with handle:
+        out = tiny(x)
+        with saf3r.patch(tiny, mixed_profile(tiny)):  # combines with a patch
+            sparse = tiny(x)
+    for key in OUTPUT_KEYS:
+        assert torch.equal(ref[key], out[key]), key
+    assert not handle.active and "get_intermediate_layers" not in vars(vit)
+    with saf3r.patch(tiny, mixed_profile(tiny)):
+        sparse_ref = tiny(x)
+    for key in OUTPUT_KEYS:
+        assert torch.equal(sparse_ref[key], sparse[key]), key
+    # what it keeps: the normalized features of the layers the heads read, [B, S, P, 2C] fp32 each
+    layers, p, c = len(tiny.backbone.out_layers), GRID[0] * GRID[1], vit.embed_dim
+    assert handle.last_kept_bytes == layers * x.shape[0] * x.shape[1] * p * 2 * c * 4
+
+
+def test_lean_path_drops_the_raw_layer_outputs(tiny):
+    """Upstream returns camera tokens that are views of the raw outputs, which keeps them alive through the heads;
+    the lean path's camera tokens own their memory."""
+    x = images(tiny)
+    vit = tiny.backbone.pretrained
+    seen = {}
+    hook = tiny.head.register_forward_pre_hook(lambda m, args: seen.setdefault("feats", args[0]) and None)
+    try:
+        tiny(x)
+        upstream = [cam.untyped_storage().nbytes() for _, cam in seen.pop("feats")]
+        with ADAPTER.lean_path(tiny):
+            tiny(x)
+        lean = [cam.untyped_storage().nbytes() for _, cam in seen.pop("feats")]
+    finally:
+        hook.remove()
+    tokens = 1 + vit.num_register_tokens + GRID[0] * GRID[1]
+    assert all(n == x.shape[1] * tokens * 2 * vit.embed_dim * 4 for n in upstream)  # the whole raw output
+    assert all(n == x.shape[1] * 2 * vit.embed_dim * 4 for n in lean)  # the camera tokens alone

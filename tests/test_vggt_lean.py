@@ -184,9 +184,11 @@ def test_e2e_bench_runs_tiny_models_on_cpu(tmp_path):
     assert set(results["models"]) == {"vggt", "pi3", "da3-giant"}
     assert results["models"]["vggt"]["lean"]["keep_layers"] == [0, 1, 2, 3]
     assert results["models"]["vggt"]["tokens_per_frame"] == 4 * 6 + 5  # 56×84 input
+    with_lean_path = {"vggt", "da3-giant"}
+    assert results["models"]["da3-giant"]["lean"]["keep_layers"]
     for name, entry in results["models"].items():
         runs = {(r["frames"], r["config"]): r for r in entry["runs"]}
-        expected = {"dense", "saf3r", "stride-0.20", "stride-0.99"} | ({"upstream"} if name == "vggt" else set())
+        expected = {"dense", "saf3r", "stride-0.20", "stride-0.99"} | ({"upstream"} if name in with_lean_path else set())
         assert {c for _, c in runs} == expected, name
         assert runs[(3, "dense")]["status"] == "skipped" and "--dense-max-frames" in runs[(3, "dense")]["reason"]
         assert runs[(2, "stride-0.99")]["status"] == "skipped"  # special tokens + anchor frame cap the sparsity
@@ -201,7 +203,9 @@ def test_e2e_bench_runs_tiny_models_on_cpu(tmp_path):
         assert runs[(2, "saf3r")]["dino_index_s"] > 0 and runs[(2, "dense")]["dino_index_s"] == 0
         assert runs[(3, "stride-0.20")]["sparsity"] >= 0.2 and runs[(3, "stride-0.20")]["stride"] > 1
         assert "speedup_vs_dense" in runs[(2, "saf3r")] and "speedup_vs_dense" not in runs[(3, "saf3r")]
-        assert runs[(2, "saf3r")]["lean"] == (name == "vggt")
+        assert runs[(2, "saf3r")]["lean"] == (name in with_lean_path)
     vggt_runs = {(r["frames"], r["config"]): r for r in results["models"]["vggt"]["runs"]}
     assert "lean_kept_dtype" not in vggt_runs[(2, "upstream")]
     assert vggt_runs[(2, "saf3r")]["lean_kept_dtype"] == "torch.bfloat16"  # --lean-dtype bf16 default
+    da3_runs = {(r["frames"], r["config"]): r for r in results["models"]["da3-giant"]["runs"]}
+    assert da3_runs[(2, "saf3r")]["lean_kept_dtype"] == "torch.float32"  # DA3's heads read fp32: kept as produced

@@ -189,6 +189,13 @@ class DA3Adapter(HubAdapter):
                              "the patch embedding, which no module outputs")
         return DA3FramePlan(model, vit, alt_start)
 
+    def lean_path(self, model: nn.Module, dtype: torch.dtype | None = None):
+        """:func:`saf3r_da3.lean.lean`: the ViT's layer outputs reach the heads without a second copy (outputs
+        bitwise unchanged). The features stay as produced whatever ``dtype`` says: DA3's heads read them in fp32."""
+        from .lean import lean
+
+        return lean(_anyview_net(model)[0].backbone)
+
     def timing_regions(self, model: nn.Module) -> dict[str, list[nn.Module]]:
         net, _ = _anyview_net(model)
         vit = net.backbone.pretrained  # blocks before alt_start: plain DINOv2; then even = frame, odd = global

@@ -7,16 +7,15 @@ path". It combines with :func:`saf3r_adapters.patch` in either order::
 """
 from __future__ import annotations
 
-import weakref
 from typing import Any, Iterable
 
 import torch
 from torch import nn
 
 from saf3r_adapters import Saf3rError
+from saf3r_adapters.kit.lean_path import LeanPathHandle
 
 _OVERRIDES = ("forward", "_process_frame_attention", "_process_global_attention")
-_LEAN: "weakref.WeakKeyDictionary[nn.Module, LeanHandle]" = weakref.WeakKeyDictionary()
 
 
 def head_layers(model: nn.Module, track: bool = True) -> dict[str, tuple[int, ...]]:
@@ -45,7 +44,7 @@ def layer_output_bytes(model: nn.Module, num_frames: int, image_hw: tuple[int, i
     return num_frames * tokens * 2 * agg.camera_token.shape[-1] * element_size
 
 
-class LeanHandle:
+class LeanHandle(LeanPathHandle):
     """A live lean path on one VGGT instance; ``remove()`` (or leaving the ``with`` block) restores it exactly.
 
     Attributes:
@@ -58,22 +57,19 @@ class LeanHandle:
     def __init__(self, model: nn.Module, keep_layers: tuple[int, ...], dtype: torch.dtype | None,
                  guard_track_head: bool):
         self.model, self.keep_layers, self.dtype = model, keep_layers, dtype
-        self.last_kept_bytes: int | None = None
-        self.last_kept_dtype: torch.dtype | None = None
         agg = model.aggregator
         self._aggregator = agg
         self._keep = frozenset(keep_layers)
         agg_class = type(agg)
-        agg._process_frame_attention = self._keeping(agg_class._process_frame_attention.__get__(agg))
-        agg._process_global_attention = self._keeping(agg_class._process_global_attention.__get__(agg))
-        agg.forward = self._forward(agg_class.forward.__get__(agg))
-        self._hooks = []
+        super().__init__(agg, {
+            "_process_frame_attention": self._keeping(agg_class._process_frame_attention.__get__(agg)),
+            "_process_global_attention": self._keeping(agg_class._process_global_attention.__get__(agg)),
+            "forward": self._forward(agg_class.forward.__get__(agg))}, owner_name="aggregator")
         if dtype is not None:
             for norm in _head_input_norms(model):
                 self._hooks.append(norm.register_forward_pre_hook(_cast_to_parameters))
         if guard_track_head:
             self._hooks.append(model.track_head.register_forward_pre_hook(_refuse_track_head))
-        _LEAN[agg] = self
 
     def _keeping(self, process):
         """``process`` (a bound ``_process_*_attention``) with the intermediates of unkept layers replaced by an
@@ -93,9 +89,7 @@ class LeanHandle:
             has one entry per layer: ``[B, S, P, 2C]`` at :attr:`keep_layers`, None elsewhere."""
             outputs, patch_start_idx = upstream_forward(images)
             outputs = [x if i in self._keep else None for i, x in enumerate(outputs)]
-            kept = [x for x in outputs if x is not None]
-            self.last_kept_bytes = sum(x.numel() * x.element_size() for x in kept)
-            self.last_kept_dtype = kept[-1].dtype
+            self.note_kept(x for x in outputs if x is not None)
             return outputs, patch_start_idx
         return forward
 
@@ -106,26 +100,6 @@ class LeanHandle:
                 "dtype": "as produced" if self.dtype is None else str(self.dtype),
                 "layer_output_bytes_fp32": {str(s): layer_output_bytes(self.model, s, image_hw, 4)
                                             for s in frame_counts}}
-
-    @property
-    def active(self) -> bool:
-        return _LEAN.get(self._aggregator) is self
-
-    def remove(self) -> None:
-        """Restore the model exactly (class methods, no hooks). Calling it twice is harmless."""
-        if self.active:
-            del _LEAN[self._aggregator]
-            for name in _OVERRIDES:
-                self._aggregator.__dict__.pop(name, None)
-        for hook in self._hooks:
-            hook.remove()
-        self._hooks.clear()
-
-    def __enter__(self) -> "LeanHandle":
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.remove()
 
     def __repr__(self):
         state = "active" if self.active else "removed"
@@ -152,11 +126,6 @@ def lean(model: nn.Module, keep_layers: Iterable[int] | None = None, *, dtype: t
     if agg is None or not all(hasattr(type(agg), name) for name in _OVERRIDES):
         raise Saf3rError(f"lean: expected a VGGT model (an aggregator with {', '.join(_OVERRIDES)}), got "
                          f"{type(model).__name__}")
-    if agg in _LEAN:
-        raise Saf3rError("lean: this model instance already runs the lean path; remove() that handle first")
-    replaced = [name for name in _OVERRIDES if name in vars(agg)]
-    if replaced:
-        raise Saf3rError(f"lean: aggregator.{replaced[0]} is already replaced on this instance (another patch?)")
     if dtype is not None and not (isinstance(dtype, torch.dtype) and dtype.is_floating_point):
         raise Saf3rError(f"lean: dtype must be a floating-point torch.dtype or None, got {dtype!r}")
     needed = head_layers(model, track)

@@ -1,0 +1,76 @@
+"""A memory-lean inference path for DA3: the ViT hands its layer outputs to the heads without keeping a second copy
+(:func:`lean`; outputs bitwise those of the unpatched model).
+
+Why: upstream ``get_intermediate_layers`` normalizes the ``[B, S, 1+P, 2C]`` outputs of the layers the heads read
+into new tensors, while the camera tokens it returns are views of the raw ones, so both stay alive through the heads
+(DA3-Giant at 500 frames: 4 layers × 6 GB, twice). The lean path takes each raw output in turn, copies its camera
+token, normalizes it and drops it, so the raw outputs are gone before the heads run.
+"""
+from __future__ import annotations
+
+from typing import Any, Iterable
+
+import torch
+from torch import nn
+
+from saf3r_adapters.kit.lean_path import LeanPathHandle
+
+
+class LeanHandle(LeanPathHandle):
+    """A live lean path on one DA3 ViT (``net.backbone.pretrained``); ``remove()`` restores it exactly.
+    ``keep_layers``: the blocks whose outputs the heads read.
+
+    The features are kept as produced (fp32 under the model's own forward: its heads run with autocast off).
+    """
+
+    dtype = None
+
+    def __init__(self, vit: nn.Module, keep_layers: Iterable[int]):
+        self._vit, self.keep_layers = vit, tuple(keep_layers)
+        super().__init__(vit, {"get_intermediate_layers": self._get_intermediate_layers},
+                         owner_name="backbone.pretrained")
+
+    def _get_intermediate_layers(self, x: torch.Tensor, n=1, export_feat_layers=(), **kwargs):
+        """Upstream ``get_intermediate_layers(x [B, S, 3, H, W], n, export_feat_layers)`` →
+        ``(((features [B, S, P, C or 2C], camera token [B, S, C or 2C]), ...), aux features)``, the same values;
+        each raw layer output is released as soon as its features exist."""
+        vit = self._vit
+        outputs, aux = vit._get_intermediate_layers_not_chunked(x, n, export_feat_layers=list(export_feat_layers),
+                                                               **kwargs)
+        dim, skip = vit.embed_dim, 1 + vit.num_register_tokens
+        features, cameras = [], []
+        for i in range(len(outputs)):
+            camera, raw = outputs[i]
+            outputs[i] = None
+            cameras.append(camera.clone())  # a view would keep the whole raw output alive
+            del camera
+            if raw.shape[-1] == dim:
+                feature = vit.norm(raw)
+            elif raw.shape[-1] == 2 * dim:  # [frame-local, global]: only the global half is normalized
+                feature = torch.cat([raw[..., :dim], vit.norm(raw[..., dim:])], dim=-1)
+            else:
+                raise ValueError(f"DA3 lean path: layer output of width {raw.shape[-1]}, expected {dim} or {2 * dim}")
+            del raw
+            features.append(feature[..., skip:, :])
+        aux = [vit.norm(out)[..., skip:, :] for out in aux]
+        self.note_kept(features)
+        return tuple(zip(features, cameras)), aux
+
+    def describe(self, frame_counts: Iterable[int], image_hw: tuple[int, int]) -> dict[str, Any]:
+        """What a benchmark records of this lean path: ``keep_layers`` (the ViT blocks the heads read) and per frame
+        count the fp32 bytes of one raw layer output ``[1, S, 1+P, 2C]``, which is no longer kept next to its
+        features."""
+        vit = self._vit
+        tokens = (image_hw[0] // vit.patch_size) * (image_hw[1] // vit.patch_size) + 1 + vit.num_register_tokens
+        return {"keep_layers": list(self.keep_layers), "keeps": "normalized layer outputs only (no raw copy)",
+                "dtype": "as produced",
+                "layer_output_bytes_fp32": {str(s): s * tokens * 2 * vit.embed_dim * 4 for s in frame_counts}}
+
+    def __repr__(self):
+        return f"<DA3 LeanHandle, {'active' if self.active else 'removed'}>"
+
+
+def lean(backbone: nn.Module) -> LeanHandle:
+    """Switch the lean path on for a DA3 backbone (``net.backbone``, a ``DinoV2``: its ViT ``pretrained`` and the
+    ``out_layers`` the heads read)."""
+    return LeanHandle(backbone.pretrained, backbone.out_layers)

@@ -1,0 +1,67 @@
+"""The handle of an adapter's memory-lean inference path (:meth:`Adapter.lean_path`): methods replaced on one module
+instance, and hooks, all undone exactly by ``remove()``."""
+from __future__ import annotations
+
+import weakref
+from typing import Any, Callable, Iterable
+
+import torch
+from torch import nn
+
+from saf3r_adapters.core.errors import Saf3rError
+
+_LEAN: "weakref.WeakKeyDictionary[nn.Module, LeanPathHandle]" = weakref.WeakKeyDictionary()
+
+
+class LeanPathHandle:
+    """A live lean path on one model instance.
+
+    Subclasses build the replacement methods and pass them with the module they replace them on (``owner``,
+    called ``owner_name`` in messages).
+
+    Attributes:
+        last_kept_bytes: bytes of what the path kept for the heads in the latest forward (None before the first).
+        last_kept_dtype: their dtype (None before the first forward).
+    """
+
+    def __init__(self, owner: nn.Module, overrides: dict[str, Callable], owner_name: str | None = None,
+                 what: str = "lean"):
+        if owner in _LEAN:
+            raise Saf3rError(f"{what}: this model instance already runs the lean path; remove() that handle first")
+        replaced = [name for name in overrides if name in vars(owner)]
+        if replaced:
+            raise Saf3rError(f"{what}: {owner_name or type(owner).__name__}.{replaced[0]} is already replaced on "
+                             "this instance (another patch?)")
+        self._owner, self._names = owner, tuple(overrides)
+        self._hooks: list[Any] = []
+        self.last_kept_bytes: int | None = None
+        self.last_kept_dtype: torch.dtype | None = None
+        for name, fn in overrides.items():
+            setattr(owner, name, fn)
+        _LEAN[owner] = self
+
+    def note_kept(self, tensors: Iterable[torch.Tensor]) -> None:
+        """Record what the latest forward kept (``last_kept_bytes`` / ``last_kept_dtype``)."""
+        kept = list(tensors)
+        self.last_kept_bytes = sum(x.numel() * x.element_size() for x in kept)
+        self.last_kept_dtype = kept[-1].dtype if kept else None
+
+    @property
+    def active(self) -> bool:
+        return _LEAN.get(self._owner) is self
+
+    def remove(self) -> None:
+        """Restore the model exactly (class methods, no hooks). Calling it twice is harmless."""
+        if self.active:
+            del _LEAN[self._owner]
+            for name in self._names:
+                self._owner.__dict__.pop(name, None)
+        for hook in self._hooks:
+            hook.remove()
+        self._hooks.clear()
+
+    def __enter__(self) -> "LeanPathHandle":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.remove()
