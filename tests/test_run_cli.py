@@ -385,4 +385,7 @@ def test_a_run_session_keeps_one_patch_until_the_model_must_run_otherwise(kitche
         assert comparison.speedup == comparison.dense.stats.seconds / second.stats.seconds
         session.run(inputs, profile)
         assert len(patches) == 2 and patched_sites(session)
+        vit = session.model.backbone.pretrained
+        assert "get_intermediate_layers" in vars(vit)  # the model's lean path (bitwise outputs, less memory)
     assert not patched_sites(session)  # leaving the block restores the upstream model
+    assert "get_intermediate_layers" not in vars(vit)

@@ -42,7 +42,9 @@ class RunSession:
         seed: seed of a random init and of any sampling (:data:`~.inference.DEFAULT_SEED` unless given).
         parallel: a :class:`~saf3r_adapters.running.parallel.HeadParallel` to run head-parallel over, or None.
         adapter: the model's :class:`Adapter` (None before :meth:`load`).
-        model: the model in eval mode (None before :meth:`load`).
+        model: the model in eval mode (None before :meth:`load`), on its lean path where the adapter has one
+            (:meth:`Adapter.lean_path`, outputs bitwise unchanged: less memory held for the heads) and the run is
+            not head-parallel; leaving the ``with`` block takes it off.
     """
 
     def __init__(self, model_name: str, weights: str | None = None, *, device: str | torch.device | None = None,
@@ -56,6 +58,7 @@ class RunSession:
         self.adapter: Adapter | None = None
         self.model: torch.nn.Module | None = None
         self._patch: PatchHandle | None = None
+        self._lean = None
         self._sites: list[AttnSite] | None = None  # from the first patch: the progress bar needs no second reading
 
     def load(self) -> "RunSession":
@@ -70,6 +73,8 @@ class RunSession:
             from saf3r_adapters.running.parallel import broadcast_module
 
             broadcast_module(self.model, self.parallel)
+        if self.parallel is None:
+            self._lean = self.adapter.lean_path(self.model)  # dtype None: what it keeps stays bitwise
         return self
 
     def resolve_profile(self, spec: str) -> Profile:
@@ -118,6 +123,9 @@ class RunSession:
 
     def __exit__(self, *exc) -> None:
         self.close()
+        if self._lean is not None:
+            self._lean.remove()
+            self._lean = None
 
 
 @dataclass
