@@ -14,7 +14,7 @@ common=(--warmup-frames 500 --dense-warmup-frames 100 --configs dense saf3r --de
         --upstream-max-frames 0 --upstream-path .upstream --run-timeout 200)
 python benchmarks/e2e_bench.py --out "$out/e2e_vggt.json" --models vggt --frames 500 1000 "${common[@]}" \
     --budget 200 2>&1 | tee -a "$out/e2e.log"
-python benchmarks/e2e_bench.py --out "$out/e2e_pi3.json" --models pi3 --frames 500 "${common[@]}" \
-    --budget 165 2>&1 | tee -a "$out/e2e.log"
 python benchmarks/e2e_bench.py --out "$out/e2e_da3.json" --models da3-giant --frames 500 700 "${common[@]}" \
     --budget 150 2>&1 | tee -a "$out/e2e.log"
+python benchmarks/e2e_bench.py --out "$out/e2e_pi3.json" --models pi3 --frames 500 "${common[@]}" \
+    --budget 165 2>&1 | tee -a "$out/e2e.log"
