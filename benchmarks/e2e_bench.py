@@ -29,7 +29,7 @@ TINY_FRAMES = (2, 3)
 
 
 CONFIGS = ("dense", "upstream", "saf3r", "stride")
-INDEX_FUNCTIONS = (("saf3r_kernels.triton_dino", "per_frame_topk"), ("saf3r_kernels.indices", "dino_topk_keys"))
+INDEX_FUNCTIONS = (("saf3r_kernels.triton_dino", "per_frame_topk_rows"), ("saf3r_kernels.indices", "dino_topk_keys"))
 """The per-input DINO Top-K index builders of the fast and the reference kernels."""
 
 

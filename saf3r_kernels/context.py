@@ -27,6 +27,7 @@ class KernelContext:
         self.dino_features = dino_features
         self._cache: dict[Hashable, object] = {}
         self._parked: dict[Hashable, torch.device] = {}
+        self._host: dict[Hashable, torch.Tensor] = {}
         self._keys: dict[Hashable, torch.Tensor] = {}
 
     def keys(self, key: Hashable, build: Callable[[], torch.Tensor]) -> torch.Tensor:
@@ -48,12 +49,16 @@ class KernelContext:
 
     def park(self) -> None:
         """Move the cached device tensors of at least :attr:`PARK_MIN_BYTES` to pinned host memory (copies
-        ordered on the current stream, so the device memory is reused only after they finished)."""
+        ordered on the current stream, so the device memory is reused only after they finished). The cached
+        tensors are read-only: the host copy made at the first park serves every later one, which then only drops
+        the device tensor."""
         for key, value in self._cache.items():
             if (key not in self._parked and isinstance(value, torch.Tensor) and value.device.type == "cuda"
                     and value.numel() * value.element_size() >= self.PARK_MIN_BYTES):
-                host = torch.empty(value.shape, dtype=value.dtype, pin_memory=True)
-                host.copy_(value, non_blocking=True)
+                host = self._host.get(key)
+                if host is None:
+                    host = self._host[key] = torch.empty(value.shape, dtype=value.dtype, pin_memory=True)
+                    host.copy_(value, non_blocking=True)
                 self._parked[key] = value.device
                 self._cache[key] = host
 
@@ -64,6 +69,7 @@ class KernelContext:
         """Drop the cached indices (their memory goes back to the allocator once no kernel holds them)."""
         self._cache.clear()
         self._parked.clear()
+        self._host.clear()
 
     def close(self) -> None:
         """Drop everything this input's layers shared: indices, key sets and DINO features. The patch calls it

@@ -201,14 +201,17 @@ def dino_local_index(spec: DinoTopK, q, k, ctx: KernelContext) -> torch.Tensor:
             rows, keys, frame_len, skip = feats, feats, p, 0
         else:
             rows, keys, frame_len, skip = q[:, 0], k[:, 0], lay.tokens_per_frame, lay.special_before
-        if spec.topk <= FUSED_TOPK_MAX:
-            return triton_dino.per_frame_topk(rows, s, p, frame_len, skip, spec.topk, keys=keys)
+        if spec.topk <= FUSED_TOPK_MAX:  # the padded rows are cached (and parked): the kernels see one layout
+            return triton_dino.per_frame_topk_rows(rows, s, p, frame_len, skip, spec.topk, keys=keys)
         patch = torch.arange(s * p, device=q.device)
         patch = patch // p * frame_len + skip + patch % p
         dtype = torch.int16 if p < 2 ** 15 else torch.int32
-        return indices.per_frame_topk(rows[:, patch], keys[:, patch].unflatten(1, (s, p)), spec.topk, dtype=dtype)
+        return indices.per_frame_topk(rows[:, patch], keys[:, patch].unflatten(1, (s, p)), spec.topk,
+                                      dtype=dtype).flatten(2)
 
-    return ctx.cached(("fast_dino_index", spec.source, spec.topk), build)
+    rows = ctx.cached(("fast_dino_index", spec.source, spec.topk), build)
+    return triton_dino.index_view(rows, s, min(spec.topk, p)) if triton_dino is not None else rows.unflatten(
+        2, (s, min(spec.topk, p)))
 
 
 def dino_lists(spec: DinoTopK, q, k, ctx: KernelContext):

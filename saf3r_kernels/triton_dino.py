@@ -315,8 +315,24 @@ def per_frame_topk(features: torch.Tensor, num_frames: int, num_patches: int, fr
     Returns:
         ``[B, S·P, S, topk]`` (S = num_frames, P = num_patches) patch indices inside each key frame, by decreasing
         similarity, ties to the lower index; int16 when P < 2**15, else int32; contiguous in its last two
-        dimensions, each query's row padded to a multiple of 16 entries.
+        dimensions, each query's row padded to a multiple of 16 entries: :func:`index_view` of
+        :func:`per_frame_topk_rows`.
     """
+    return index_view(per_frame_topk_rows(features, num_frames, num_patches, frame_len, frame_skip, topk, keys),
+                      num_frames, min(topk, num_patches))
+
+
+def index_view(rows: torch.Tensor, num_frames: int, topk: int) -> torch.Tensor:
+    """``[B, S·P, S, topk]`` view of the padded index rows ``[B, S·P, R]`` (R ≥ S·topk) of
+    :func:`per_frame_topk_rows`."""
+    return rows[:, :, :num_frames * topk].unflatten(2, (num_frames, topk))
+
+
+def per_frame_topk_rows(features: torch.Tensor, num_frames: int, num_patches: int, frame_len: int,
+                        frame_skip: int, topk: int, keys: torch.Tensor | None = None) -> torch.Tensor:
+    """:func:`per_frame_topk`'s index as the contiguous tensor it lives in, ``[B, S·P, R]``: each query's S·topk
+    entries padded to R, a multiple of 16 (see the note on specialization above). Moving this tensor (to pinned host
+    memory and back) keeps the padding, so the attention kernel sees the same strides."""
     keys = features if keys is None else keys
     b, _, c = features.shape
     if features.stride(-1) != 1 or keys.stride(-1) != 1:
@@ -324,10 +340,9 @@ def per_frame_topk(features: torch.Tensor, num_frames: int, num_patches: int, fr
     topk = min(topk, num_patches)
     num_queries = num_frames * num_patches
     dtype = torch.int16 if num_patches < 2 ** 15 else torch.int32
-    # Each query's row holds S·topk entries, padded to a multiple of 16 (see the note on specialization above).
     row = -(-num_frames * topk // 16) * 16
-    out = torch.empty(b, num_queries, row, dtype=dtype, device=features.device)[:, :, :num_frames * topk]
-    out = out.unflatten(2, (num_frames, topk))
+    rows = torch.empty(b, num_queries, row, dtype=dtype, device=features.device)
+    out = index_view(rows, num_frames, topk)
     block_c = min(64, max(16, triton.next_power_of_2(c)))
 
     block_m, block_n = 64, 128  # the first of the earlier autotuning candidates, the one the interpreter ran
@@ -340,4 +355,4 @@ def per_frame_topk(features: torch.Tensor, num_frames: int, num_patches: int, fr
         TOPK=topk, KP=triton.next_power_of_2(topk), BC=block_c, BM=block_m, BN=block_n,
         DOT_PRECISION=_dot_precision(features.dtype), **_launch(4, 2),
     )
-    return out
+    return rows

@@ -171,6 +171,22 @@ def _topk_case(channels, dtype):
     return (got.long() != want).float().mean().item()
 
 
+def _index_rows_case():
+    """The index lives in contiguous rows padded to 16 entries, and a contiguous copy of them (what parking in host
+    memory and back makes) has the same strides: 0.0 when all holds."""
+    from saf3r_kernels import triton_dino
+
+    gen = torch.Generator().manual_seed(5)
+    s, p = 3, 37  # S·K = 15: padded to 16
+    feats = torch.randn(1, s * p, 16, generator=gen)
+    rows = triton_dino.per_frame_topk_rows(feats, s, p, p, 0, 5)
+    moved = triton_dino.index_view(rows.clone().contiguous(), s, 5)
+    view = triton_dino.index_view(rows, s, 5)
+    ok = (rows.is_contiguous() and rows.shape[-1] % 16 == 0 and moved.stride() == view.stride()
+          and torch.equal(view, triton_dino.per_frame_topk(feats, s, p, p, 0, 5)))
+    return 0.0 if ok else 1.0
+
+
 def _interpreter_cases():
     """``(name, thunk, bound)``: the thunk returns an error the case must keep at or under ``bound``; with bound
     ``"2x"`` it returns ``(error, baseline error)`` against the float64 oracle."""
@@ -197,6 +213,8 @@ def _interpreter_cases():
                 name = f"query_attention-k{topk}{'-extra' if with_extra else ''}-{tag}"
                 cases.append((name, lambda dtype=dtype, topk=topk, with_extra=with_extra: _query_attention_case(
                     LAYOUTS["vggt_like"], dtype, topk, with_extra), "2x"))
+        if dtype == torch.float32:
+            cases.append(("per_frame_topk_rows-layout", _index_rows_case, 0.0))
         for channels in TOPK_CHANNELS:
             cases.append((f"per_frame_topk-c{channels}-{tag}",
                           lambda channels=channels, dtype=dtype: _topk_case(channels, dtype), 0.0))
