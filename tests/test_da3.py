@@ -428,3 +428,28 @@ def test_lean_path_drops_the_raw_layer_outputs(tiny):
     tokens = 1 + vit.num_register_tokens + GRID[0] * GRID[1]
     assert all(n == x.shape[1] * tokens * 2 * vit.embed_dim * 4 for n in upstream)  # the whole raw output
     assert all(n == x.shape[1] * 2 * vit.embed_dim * 4 for n in lean)  # the camera tokens alone
+
+
+def cpu_peak_bytes(fn) -> int:
+    """Peak of live CPU allocations during ``fn()`` above its start, from the profiler's memory events (each op's
+    own allocations at its start, frees where they happen; transients inside one op are not seen)."""
+    from torch.profiler import ProfilerActivity, profile
+
+    with profile(activities=[ProfilerActivity.CPU], profile_memory=True) as prof:
+        fn()
+    current = peak = 0
+    for event in sorted(prof.events(), key=lambda e: e.time_range.start):
+        current += event.self_cpu_memory_usage
+        peak = max(peak, current)
+    return peak
+
+
+def test_lean_path_lowers_the_peak_by_the_raw_layer_outputs(tiny):
+    x = images(tiny, frames=6)
+    vit = tiny.backbone.pretrained
+    upstream = cpu_peak_bytes(lambda: tiny(x))
+    with ADAPTER.lean_path(tiny):
+        lean = cpu_peak_bytes(lambda: tiny(x))
+    raw = len(tiny.backbone.out_layers) * 6 * (1 + vit.num_register_tokens + GRID[0] * GRID[1]) * 2 * vit.embed_dim * 4
+    # measured: 1.48 MB lower for 1.55 MB of raw outputs (the heads' own buffers move the peak a little)
+    assert upstream - lean >= 0.8 * raw, (upstream, lean, raw)
