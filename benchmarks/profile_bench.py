@@ -73,7 +73,7 @@ def run_synthetic(args, device) -> dict:
                            layers, VGGT_HEADS, VGGT_HEAD_DIM, sparsity=args.sparsity, adapter="vggt", model="vggt",
                            description=f"{scenes} synthetic VGGT-shaped scenes", backend=args.backend,
                            time_candidates=args.time_candidates, budget=args.budget, latency=latency,
-                           progress=True)
+                           progress=True, measure_time=args.measure_time)
 
     latency = latency_table(device, measure=args.budget == "time", backend=args.backend)
 
@@ -112,7 +112,8 @@ def run_model(args, device) -> dict:
     start = time.perf_counter()
     profile = profile_model(model, scenes, sparsity=args.sparsity, adapter=adapter, progress=True,
                             backend=args.backend, autocast_dtype=torch.bfloat16,
-                            time_candidates=args.time_candidates, budget=args.budget)
+                            time_candidates=args.time_candidates, budget=args.budget,
+                            measure_time=args.measure_time)
     synchronize()
     total = time.perf_counter() - start
     # The total includes compiling and autotuning the Triton kernels on their first call.
@@ -138,6 +139,8 @@ def main(argv=None) -> int:
     parser.add_argument("--backend", default="auto", choices=["auto", "fast", "reference"])
     parser.add_argument("--no-time-candidates", dest="time_candidates", action="store_false",
                         help="do not synchronize around each candidate to time it")
+    parser.add_argument("--no-measure-time", dest="measure_time", action="store_false",
+                        help="do not time the chosen profile's global attention against the baseline's afterwards")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)
     if not torch.cuda.is_available():
@@ -156,7 +159,7 @@ def main(argv=None) -> int:
         "frames": args.frames, "tokens": layout_from_dict(search["layout"]).num_tokens,
         "sparsity_target": args.sparsity, "sparsity": search["sparsity"], "baseline": search["baseline"],
         "num_candidates": len(search["candidates"]), **result,
-        "candidate_s": search.get("candidate_seconds"),
+        "candidate_s": search.get("candidate_seconds"), "cost": search["cost"],
         "peak_memory_gib": torch.cuda.max_memory_allocated() / 2 ** 30,
         "device": torch.cuda.get_device_name(0), "torch": torch.__version__, "python": platform.python_version(),
         "kinds": dict(profile.counts()),

@@ -93,8 +93,33 @@ def test_time_budget_keeps_every_head_and_the_total_within_the_baseline(cpu_tabl
     assert search["choice"]["cost"] == [[times[s.label] for s in layer] for layer in prof.layers]
     # Over the time budget: recorded, not scored.
     assert all(label not in times for label in search["over_budget"])
-    # Both costs are reported.
+    # Both costs are reported, and the time budget measures the chosen profile against the baseline afterwards.
     assert search["cost"]["flops"]["profile"] == pytest.approx(1 - search["sparsity"], abs=1e-5)
+    measured = search["cost"]["measured"]
+    assert measured["profile"] > 0 and measured["baseline"] > 0 and measured["device"] == device_name("cpu")
+    assert measured["ratio"] == pytest.approx(measured["profile"] / measured["baseline"], rel=2e-3)
+
+
+def test_a_profile_is_measured_on_the_layers_it_runs(monkeypatch):
+    """HeadSearch.measure times the chosen layers and the all-baseline layers at the calibration layout."""
+    from saf3r_adapters.profiling import latency as latency_module
+
+    timed = []
+
+    def fake(layers, layout, head_dim, device, **kwargs):
+        timed.append(([[s.label for s in row] for row in layers], layout.num_frames, head_dim, str(device)))
+        return 2.0 if len(timed) == 1 else 4.0
+
+    monkeypatch.setattr(latency_module, "measure_global_attention", fake)
+    scene = planted()
+    prof = profile_qkv([scene.as_profiler_scene()], 2, 4, 64, sparsity=0.75, backend="reference",
+                       measure_time=True)  # also with the FLOP budget when asked
+    chosen, baseline = timed
+    assert chosen[0] == [[s.label for s in row] for row in prof.layers]
+    assert baseline[0] == [[prof.search["baseline"]] * 4] * 2 and chosen[1:] == baseline[1:] == (8, 64, "cpu")
+    assert prof.search["cost"]["measured"]["ratio"] == 0.5
+    flops_default = profile_qkv([scene.as_profiler_scene()], 2, 4, 64, sparsity=0.75, backend="reference")
+    assert "measured" not in flops_default.search["cost"] and len(timed) == 2  # the FLOP budget: not by default
 
 
 def test_time_budget_drops_index_groups_whose_build_exceeds_the_total(cpu_table):
@@ -143,11 +168,14 @@ def test_cli_profile_budget_time_measures_on_the_cpu_and_inspect_shows_both_cost
     assert cli_main(args) == 0
     captured = capsys.readouterr()
     assert "measuring one now" in captured.err and "time budget" in captured.out and "estimated time" in captured.out
+    assert "measured global attention" in captured.out
     search = Profile.load(out).search
     assert search["budget"] == "time" and search["cost"]["time"]["profile"] <= search["cost"]["time"]["baseline"]
+    assert search["cost"]["measured"]["baseline"] > 0
     assert cli_main(["inspect", str(out)]) == 0
     text = capsys.readouterr().out
     assert "budget: time; FLOPs" in text and "estimated time" in text and "choices:" in text
+    assert "measured global attention:" in text
     # The cached table is used from then on, and --latency-table names one explicitly.
     table = tmp_path / "cache" / f"latency-{device_name('cpu')}.json"
     assert cli_main([*args[:-1], str(tmp_path / "again.yaml"), "--latency-table", str(table)]) == 0

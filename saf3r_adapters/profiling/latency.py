@@ -271,6 +271,38 @@ def measure_latency_table(device: torch.device | str, layout: TokenLayout | None
                   "card": torch.cuda.get_device_name(device) if cuda else platform.processor() or platform.machine()})
 
 
+def measure_global_attention(layers: Sequence[Sequence[KernelSpec]], layout: TokenLayout, head_dim: int,
+                             device: torch.device | str, dtype: torch.dtype | None = None, backend: str = "auto",
+                             repeats: int = 3, seed: int = 0) -> float:
+    """Seconds of one forward's global attention with the per-layer head kernels ``layers`` (a profile's
+    ``layers``) at ``layout``: every layer's plan on one set of random ``[1, H, N, D]`` q/k/v (bf16 on CUDA, fp32
+    elsewhere) and random DINO features, one :class:`KernelContext` per forward (per-input indices built once, as at
+    inference); the median of ``repeats`` forwards after a first one (compiles, timed apart by the caller if needed).
+    What a profile's measured time is compared on: the chosen profile against its uniform baseline."""
+    device = torch.device(device)
+    dtype = dtype or (torch.bfloat16 if device.type == "cuda" else torch.float32)
+    heads = len(layers[0])
+    gen = torch.Generator(device=device).manual_seed(seed)
+
+    def rand(*shape):
+        return torch.randn(*shape, generator=gen, device=device, dtype=dtype)
+
+    shared = rand(1, heads, 1, head_dim)
+    n = layout.num_tokens
+    q, k, v = rand(1, heads, n, head_dim) + shared, rand(1, heads, n, head_dim) + shared, rand(1, heads, n, head_dim)
+    dino = rand(1, layout.num_frames, layout.num_patches, DINO_FEATURE_DIM)
+    plans = [LayerPlan(specs) for specs in layers]
+    timer = _Timer(device)
+
+    def forward():
+        ctx = KernelContext(layout, dino)
+        for plan in plans:
+            run_layer(plan, q, k, v, ctx, backend)
+
+    forward()
+    return statistics.median(timer(forward) for _ in range(repeats))
+
+
 # ---- finding a table -----------------------------------------------------------------------------------------------
 def cache_dir() -> Path:
     """``$SAF3R_CACHE_DIR``, else ``~/.cache/saf3r``."""

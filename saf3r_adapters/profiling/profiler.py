@@ -167,6 +167,7 @@ class HeadSearch:
         self.dino_sources = tuple(dino_sources)
         self._candidate_source = candidates
         self.layout: TokenLayout | None = None
+        self.device: torch.device | None = None  # of the scored q/k/v; the measured check runs there
         self.baseline: Stride | None = None
         self.candidates: list[KernelSpec] = []
         self.dropped: list[KernelSpec] = []
@@ -264,6 +265,7 @@ class HeadSearch:
         start = time.perf_counter()
         if self.layout is None:
             self._setup(ctx.layout)
+        self.device = q.device
         if not 0 <= layer < self.num_layers:
             raise Saf3rError(f"profiler: global layer {layer} out of range (0..{self.num_layers - 1})")
         b, h, n, d = q.shape
@@ -386,6 +388,26 @@ class HeadSearch:
             reasons.append(why)
             best_of.append(top)
         return Selection(choice, reasons, best_of, values)
+
+    def measure(self, profile: Profile, repeats: int = 3) -> dict[str, Any]:
+        """Measure ``profile``'s global-attention time and the uniform baseline's on the scored device, at the
+        calibration layout (:func:`~saf3r_adapters.profiling.latency.measure_global_attention`), and record both in
+        ``profile.search["cost"]["measured"]`` (returned): the check that a time-budgeted profile runs within the
+        baseline's time, on the card, and not only in the latency table's estimate."""
+        from saf3r_adapters.profiling.latency import device_name, measure_global_attention
+
+        if self.layout is None or self.device is None:
+            raise Saf3rError("profiler: nothing was scored, so there is no calibration layout to measure on")
+        baseline = [[self.baseline] * self.num_heads for _ in range(self.num_layers)]
+        seconds = [measure_global_attention(layers, self.layout, self.head_dim, self.device, backend=self.backend,
+                                            repeats=repeats) for layers in (profile.layers, baseline)]
+        record = {"unit": "seconds of one forward's global attention on random q/k/v at the calibration layout "
+                          f"(median of {repeats})",
+                  "profile": float(f"{seconds[0]:.4g}"), "baseline": float(f"{seconds[1]:.4g}"),
+                  "ratio": round(seconds[0] / seconds[1], 3) if seconds[1] > 0 else None,
+                  "device": device_name(self.device), "backend": self.backend}
+        profile.search["cost"]["measured"] = record
+        return record
 
     def to_profile(self, adapter: str, model: str, calibration: dict[str, Any], made_by: str,
                    timing: dict[str, Any] | None = None) -> Profile:
@@ -542,13 +564,16 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
                 adapter: str = "qkv", model: str = "qkv", description: str = "q/k/v given directly",
                 backend: str = "auto", chunk_bytes: int = CHUNK_BYTES, time_candidates: bool = False,
                 budget: str = "flops", latency: LatencyTable | None = None,
-                qk_index_owner: tuple[int, int] = (0, 0), progress: bool = False) -> Profile:
+                qk_index_owner: tuple[int, int] = (0, 0), progress: bool = False,
+                measure_time: bool | None = None) -> Profile:
     """Profile global attention from Q/K/V given directly.
 
     Args:
         scenes: per scene ``(layout, dino_features [B, S, P, C] or None, layers)`` with ``layers`` yielding
             ``(q, k, v)`` ``[B, H, N, D]`` for global layers 0..L-1 in order (a generator keeps one at a time).
         progress: a progress bar (scene × global layer) on stderr.
+        measure_time: time the chosen profile and the baseline afterwards (:meth:`HeadSearch.measure`); default:
+            with ``budget="time"``.
         The other arguments are those of :class:`HeadSearch`.
     Returns:
         The chosen :class:`Profile` (adapter and model names as given), with its search record.
@@ -569,8 +594,11 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
             clock.scene_done()
     finally:
         bar.close()
-    return search.to_profile(adapter, model, {"description": description, "num_scenes": len(clock.scene_s)},
-                             made_by="saf3r.profile_qkv", timing=clock.record())
+    profile = search.to_profile(adapter, model, {"description": description, "num_scenes": len(clock.scene_s)},
+                                made_by="saf3r.profile_qkv", timing=clock.record())
+    if (budget == "time") if measure_time is None else measure_time:
+        search.measure(profile)
+    return profile
 
 
 def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.85,
@@ -578,7 +606,8 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
                   progress: bool = True, *, layout: TokenLayout | None = None, backend: str = "auto",
                   autocast_dtype: torch.dtype | None = None, description: str | None = None,
                   chunk_bytes: int = CHUNK_BYTES, time_candidates: bool = False, budget: str = "flops",
-                  latency: LatencyTable | None = None, qk_index_owner: tuple[int, int] = (0, 0)) -> Profile:
+                  latency: LatencyTable | None = None, qk_index_owner: tuple[int, int] = (0, 0),
+                  measure_time: bool | None = None) -> Profile:
     """Profile the global-attention heads of ``model`` on calibration scenes.
 
     Args:
@@ -596,6 +625,9 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
         autocast_dtype: run the forward under ``torch.autocast`` with this dtype (as inference would), e.g.
             ``torch.bfloat16`` on CUDA; None runs in the model's own precision.
         description: what the calibration set is, recorded in the profile.
+        measure_time: time the chosen profile's global attention and the baseline's on the model's device
+            afterwards, at the calibration layout (:meth:`HeadSearch.measure`, recorded in
+            ``search["cost"]["measured"]``); default: with ``budget="time"``.
         chunk_bytes, time_candidates, budget, latency, qk_index_owner: see :class:`HeadSearch`. Without
             ``latency`` the device's table is looked up (:func:`saf3r_adapters.profiling.latency.latency_table`): measured
             now if there is none and ``budget="time"``; with ``"flops"`` only used, if found, for the record's
@@ -658,8 +690,11 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
         raise Saf3rError("profile_model: the calibration set is empty")
     description = description or getattr(calibration, "description", None) or f"{len(names)} scene(s)"
     record = {"description": description, "num_scenes": len(names), "scenes": names}
-    return search.to_profile(adapter.name, adapter.model_identity(model), record, made_by="saf3r.profile_model",
-                             timing=clock.record())
+    profile = search.to_profile(adapter.name, adapter.model_identity(model), record, made_by="saf3r.profile_model",
+                                timing=clock.record())
+    if (budget == "time") if measure_time is None else measure_time:
+        search.measure(profile)
+    return profile
 
 
 def _scene_call(scene, index: int, device) -> tuple[str, tuple, dict]:

@@ -159,6 +159,10 @@ def cost_lines(search) -> list[str]:
                      f"builds {timing['index_builds']:.4g}), latency table {timing['latency_table']}")
     else:
         lines.append("estimated time: none (no latency table was available when the profile was made)")
+    measured = cost.get("measured")
+    if measured:
+        lines.append(f"measured global attention: {measured['profile']:.4g} s (baseline {measured['baseline']:.4g} s, "
+                     f"ratio {measured['ratio']}) on {measured['device']}")
     reasons = (search.get("choice") or {}).get("reason")
     if reasons:
         counts = collections.Counter(r for row in reasons for r in row)

@@ -72,6 +72,10 @@ def run(args) -> int:
     cost = search["cost"]
     time_cost = (f", estimated time {cost['time']['profile']:.3f} of dense (baseline {cost['time']['baseline']:.3f})"
                  if cost["time"] else ", no time estimate (no latency table for this device)")
+    measured = cost.get("measured")
+    if measured:
+        time_cost += (f", measured global attention {measured['profile']:.3g} s (baseline {measured['baseline']:.3g} "
+                      "s)")
     print(f"wrote {path}: {profile.model}, {profile.num_layers} global layers x {profile.num_heads} heads, "
           f"sparsity {search['sparsity']:.3f} (target {search['sparsity_target']}) on "
           f"{search['layout']['num_frames']} frames, {args.budget} budget: FLOPs {cost['flops']['profile']:.3f} of "
