@@ -14,9 +14,10 @@ class KernelContext:
     ``dino_features``: ``[B, S, P, C]`` patch features from the adapter's DINO tap, in global-block frame order,
     or None when the model's DINO tap did not fire (then ``dino_topk`` heads with ``source="dino"`` fail loudly).
     Per-input index tensors (DINO Top-K) are cached here (:meth:`cached`), and so are the layout's key sets
-    (:meth:`keys`), so that nothing of one input stays on the device after its forward. Between the layers that read them the patch parks the
-    large ones in pinned host memory (:meth:`park`; the next :meth:`cached` brings them back), so they do not add
-    to the peak of the frame blocks in between; it drops them (:meth:`release`) after the last such layer.
+    (:meth:`keys`), so that nothing of one input stays on the device after its forward. Between the layers that
+    read the indices the patch parks the large ones in pinned host memory (:meth:`park`; the next :meth:`cached`
+    brings them back), so they do not add to the peak of the frame blocks in between; it drops them
+    (:meth:`release`) after the last such layer, and everything (:meth:`close`) after the last global layer.
     """
 
     PARK_MIN_BYTES = 64 << 20
