@@ -1,6 +1,6 @@
 """Cold-process cost of saf3r's kernels: what a user's first forward pays, in fresh processes.
 
-Per model, three child processes share one Triton cache folder (``TRITON_CACHE_DIR``):
+Per model, four child processes share one Triton cache folder (``TRITON_CACHE_DIR``):
 
 1. ``empty_cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
    then dense twice.
@@ -8,6 +8,11 @@ Per model, three child processes share one Triton cache folder (``TRITON_CACHE_D
 3. ``warm_cache_dense_first``: a new process at ``--frames[1]``: dense twice, then saf3r twice. Its dense pays
    what any first forward in a process pays (CUDA module loading, cuBLAS/cuDNN handles, the allocator growing its
    pool); its saf3r's first/second is then what saf3r itself adds in a new process.
+4. ``warm_cache_dense_first_flash``: the same with SDPA restricted to the flash and memory-efficient backends
+   (``torch.nn.attention.sdpa_kernel``), which plan nothing per shape. A suspect of saf3r's own first-forward cost
+   is the default cuDNN backend building one execution plan per new SDPA shape: saf3r calls SDPA at many shapes
+   (one per kept-key count and run width), dense at one. If saf3r's first/second is near 1 here and not in 3, that
+   is it (the flash backend is slower per call, so this is a diagnosis, not a setting).
 
 Reported per process and configuration: the first and second forward's latency (CUDA events, after a
 synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; the number of
@@ -60,11 +65,19 @@ def child(args) -> dict:
         # Host time too: compilation happens on the host while the GPU waits, and events measure it as well.
         return {"event_s": start.elapsed_time(end) / 1e3, "host_s": time.perf_counter() - host}
 
-    for label in args.order.split(","):
-        handle = saf3r.patch(model, profile, adapter=adapter) if label == "saf3r" else nullcontext()
-        with handle:
-            first, second = forward(), forward()
-        record[label] = {"first": first, "second": second, "first_over_second": first["host_s"] / second["host_s"]}
+    backends = nullcontext()
+    if args.sdpa == "flash":
+        from torch.nn.attention import SDPBackend, sdpa_kernel
+
+        backends = sdpa_kernel([SDPBackend.FLASH_ATTENTION, SDPBackend.EFFICIENT_ATTENTION])
+    record["sdpa"] = args.sdpa
+    with backends:
+        for label in args.order.split(","):
+            handle = saf3r.patch(model, profile, adapter=adapter) if label == "saf3r" else nullcontext()
+            with handle:
+                first, second = forward(), forward()
+            record[label] = {"first": first, "second": second,
+                             "first_over_second": first["host_s"] / second["host_s"]}
     record["card"] = torch.cuda.get_device_name(device)
     return record
 
@@ -79,6 +92,7 @@ def main(argv=None) -> int:
     parser.add_argument("--model", help=argparse.SUPPRESS)
     parser.add_argument("--child-frames", type=int, help=argparse.SUPPRESS)
     parser.add_argument("--order", default="saf3r,dense", help=argparse.SUPPRESS)
+    parser.add_argument("--sdpa", default="default", choices=["default", "flash"], help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.model:
         print(json.dumps(child(args)), flush=True)
@@ -89,12 +103,13 @@ def main(argv=None) -> int:
         cache = tempfile.mkdtemp(prefix=f"triton-cache-{model}-")
         env = {**os.environ, "TRITON_CACHE_DIR": cache}
         runs = {}
-        for name, frames, order in (("empty_cache", args.frames[0], "saf3r,dense"),
-                                    ("warm_cache_new_s", args.frames[1], "saf3r,dense"),
-                                    ("warm_cache_dense_first", args.frames[1], "dense,saf3r")):
+        for name, frames, order, sdpa in (("empty_cache", args.frames[0], "saf3r,dense", "default"),
+                                          ("warm_cache_new_s", args.frames[1], "saf3r,dense", "default"),
+                                          ("warm_cache_dense_first", args.frames[1], "dense,saf3r", "default"),
+                                          ("warm_cache_dense_first_flash", args.frames[1], "dense,saf3r", "flash")):
             started = time.perf_counter()
             proc = subprocess.run([sys.executable, __file__, "--model", model, "--child-frames", str(frames),
-                                   "--order", order, "--profile", args.profile,
+                                   "--order", order, "--sdpa", sdpa, "--profile", args.profile,
                                    "--upstream-path", *args.upstream_path],
                                   env=env, capture_output=True, text=True)
             if proc.returncode != 0:
