@@ -35,6 +35,8 @@ import time
 from contextlib import nullcontext
 from pathlib import Path
 
+TINY_IMAGE_HW = (56, 84)
+
 
 def child(args) -> dict:
     sys.path[:0] = [str(Path(p).resolve()) for p in args.upstream_path]
@@ -43,27 +45,34 @@ def child(args) -> dict:
     import saf3r_adapters as saf3r
     from saf3r_adapters.running.inference import resolve_profile
 
-    device = torch.device("cuda")
+    device = torch.device(args.device)
+    cuda = device.type == "cuda"
     adapter = saf3r.get_registry().adapter_for_model_name(args.model)
     torch.manual_seed(0)
-    model = adapter.build(args.model, "random", device=device).eval()
+    model = (adapter.tiny().to(device) if args.tiny else adapter.build(args.model, "random", device=device)).eval()
     adapter.lean_path(model, torch.bfloat16)  # where the model has one, as the e2e benchmark runs it
     profile = resolve_profile(args.profile.format(model=args.model), model, adapter)
+    image_hw = TINY_IMAGE_HW if args.tiny else adapter.reference_image_hw[args.model]
     with torch.device(device):
-        inputs, kwargs = adapter.example_inputs(model, args.child_frames, adapter.reference_image_hw[args.model])
+        inputs, kwargs = adapter.example_inputs(model, args.child_frames, image_hw)
     record = {"model": args.model, "frames": args.child_frames}
 
     def forward():
-        torch.cuda.synchronize()
-        start, end = torch.cuda.Event(enable_timing=True), torch.cuda.Event(enable_timing=True)
+        if cuda:
+            torch.cuda.synchronize()
+            start, end = torch.cuda.Event(enable_timing=True), torch.cuda.Event(enable_timing=True)
         host = time.perf_counter()
-        with torch.inference_mode(), torch.autocast("cuda", dtype=torch.bfloat16):
-            start.record()
+        with torch.inference_mode(), torch.autocast(device.type, dtype=torch.bfloat16, enabled=cuda):
+            if cuda:
+                start.record()
             model(*inputs, **kwargs)
-            end.record()
-        torch.cuda.synchronize()
+            if cuda:
+                end.record()
+        if cuda:
+            torch.cuda.synchronize()
         # Host time too: compilation happens on the host while the GPU waits, and events measure it as well.
-        return {"event_s": start.elapsed_time(end) / 1e3, "host_s": time.perf_counter() - host}
+        host_s = time.perf_counter() - host
+        return {"event_s": start.elapsed_time(end) / 1e3 if cuda else host_s, "host_s": host_s}
 
     backends = nullcontext()
     if args.sdpa == "flash":
@@ -78,7 +87,7 @@ def child(args) -> dict:
                 first, second = forward(), forward()
             record[label] = {"first": first, "second": second,
                              "first_over_second": first["host_s"] / second["host_s"]}
-    record["card"] = torch.cuda.get_device_name(device)
+    record["card"] = torch.cuda.get_device_name(device) if cuda else "cpu"
     return record
 
 
@@ -93,6 +102,8 @@ def main(argv=None) -> int:
     parser.add_argument("--child-frames", type=int, help=argparse.SUPPRESS)
     parser.add_argument("--order", default="saf3r,dense", help=argparse.SUPPRESS)
     parser.add_argument("--sdpa", default="default", choices=["default", "flash"], help=argparse.SUPPRESS)
+    parser.add_argument("--device", default="cuda", help="cuda, or cpu with --tiny: a smoke test of this script")
+    parser.add_argument("--tiny", action="store_true", help="the adapters' tiny random models (CPU tests)")
     args = parser.parse_args(argv)
     if args.model:
         print(json.dumps(child(args)), flush=True)
@@ -110,6 +121,7 @@ def main(argv=None) -> int:
             started = time.perf_counter()
             proc = subprocess.run([sys.executable, __file__, "--model", model, "--child-frames", str(frames),
                                    "--order", order, "--sdpa", sdpa, "--profile", args.profile,
+                                   "--device", args.device, *(["--tiny"] if args.tiny else []),
                                    "--upstream-path", *args.upstream_path],
                                   env=env, capture_output=True, text=True)
             if proc.returncode != 0:
