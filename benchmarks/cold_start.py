@@ -22,6 +22,11 @@ Usage, from the repo root on the GPU machine::
 
     python benchmarks/cold_start.py --out $OUT/cold_start.json --models vggt pi3 da3-giant --frames 100 150 \\
         --profile .upstream/seed-profiles/{model}.json --upstream-path .upstream
+
+CPU smoke test (tiny VGGT; no Triton kernels, so nothing is compiled)::
+
+    python benchmarks/cold_start.py --out /tmp/cold.json --models vggt --frames 2 3 \\
+        --profile uniform:stride,stride=2 --device cpu --tiny
 """
 from __future__ import annotations
 
