@@ -18,6 +18,12 @@ Both write ``profile_bench.json`` (seconds per scene, per candidate, peak memory
 
     PYTHONPATH=. python benchmarks/profile_bench.py --out DIR                      # synthetic, 10 × 128 frames
     PYTHONPATH=. python benchmarks/profile_bench.py --out DIR --model vggt --weights random --scenes 10
+
+CPU smoke tests (tests/test_profile_bench.py)::
+
+    PYTHONPATH=. python benchmarks/profile_bench.py --out DIR --device cpu --scenes 2 --frames 4 --grid 4 6 --layers 2
+    PYTHONPATH=. python benchmarks/profile_bench.py --out DIR --device cpu --model vggt --tiny --scenes 2 --frames 4 \
+        --image-hw 56 84
 """
 from __future__ import annotations
 
@@ -68,7 +74,7 @@ def synthetic_scenes(count: int, frames: int, grid: tuple[int, int], layers_per_
 
 def run_synthetic(args, device) -> dict:
     def profile(scenes: int, layers: int, seconds: list):
-        return profile_qkv(synthetic_scenes(scenes, args.frames, tuple(args.grid), layers, device, torch.bfloat16,
+        return profile_qkv(synthetic_scenes(scenes, args.frames, tuple(args.grid), layers, device, args.dtype,
                                             args.seed, seconds),
                            layers, VGGT_HEADS, VGGT_HEAD_DIM, sparsity=args.sparsity, adapter="vggt", model="vggt",
                            description=f"{scenes} synthetic VGGT-shaped scenes", backend=args.backend,
@@ -94,24 +100,27 @@ def run_model(args, device) -> dict:
     from saf3r_adapters.core.registry import get_registry
 
     adapter = get_registry().adapter_for_model_name(args.model)
-    model = adapter.build(args.model, args.weights, device)
+    model = adapter.tiny().to(device) if args.tiny else adapter.build(args.model, args.weights, device)
     if args.calib:
         scenes = list(load_calibration(adapter, model, args.calib, args.frames, args.resolution))
     else:
         height, width = args.image_hw
         scenes = [adapter.example_inputs(model, args.frames, (height, width)) for _ in range(args.scenes)]
     dense_s = []
-    with torch.no_grad(), torch.autocast("cuda", dtype=torch.bfloat16):
-        for scene in scenes:
+    with torch.no_grad(), torch.autocast(device.type, dtype=torch.bfloat16, enabled=device.type == "cuda"):
+        for scene in scenes:  # kept on the host (10 scenes of 128 frames: 4 GB); moved one at a time
             call = (scene.args, scene.kwargs) if hasattr(scene, "args") else scene
+            args_on, kwargs_on = ([x.to(device) if isinstance(x, torch.Tensor) else x for x in call[0]],
+                                  {key: x.to(device) if isinstance(x, torch.Tensor) else x for key, x in call[1].items()})
             synchronize()
             start = time.perf_counter()
-            model(*call[0], **call[1])
+            model(*args_on, **kwargs_on)
             synchronize()
             dense_s.append(time.perf_counter() - start)
+            del args_on, kwargs_on
     start = time.perf_counter()
     profile = profile_model(model, scenes, sparsity=args.sparsity, adapter=adapter, progress=True,
-                            backend=args.backend, autocast_dtype=torch.bfloat16,
+                            backend=args.backend, autocast_dtype=torch.bfloat16 if device.type == "cuda" else None,
                             time_candidates=args.time_candidates, budget=args.budget,
                             measure_time=args.measure_time)
     synchronize()
@@ -142,13 +151,18 @@ def main(argv=None) -> int:
     parser.add_argument("--no-measure-time", dest="measure_time", action="store_false",
                         help="do not time the chosen profile's global attention against the baseline's afterwards")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--device", default="cuda", help="cuda, or cpu: a smoke test of this script")
+    parser.add_argument("--tiny", action="store_true", help="model mode: the adapter's tiny random model")
     args = parser.parse_args(argv)
-    if not torch.cuda.is_available():
-        raise SystemExit("profile_bench needs a CUDA GPU")
-    device = torch.device("cuda")
+    device = torch.device(args.device)
+    if device.type == "cuda" and not torch.cuda.is_available():
+        raise SystemExit("profile_bench needs a CUDA GPU (--device cpu with a small --grid / --tiny: a smoke test)")
+    cuda = device.type == "cuda"
+    args.dtype = torch.bfloat16 if cuda else torch.float32
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    torch.cuda.reset_peak_memory_stats()
+    if cuda:
+        torch.cuda.reset_peak_memory_stats()
     result = run_model(args, device) if args.model and not args.synthetic else run_synthetic(args, device)
     profile = result.pop("profile")
     profile.save(out / "profile_bench_profile.yaml")
@@ -160,8 +174,8 @@ def main(argv=None) -> int:
         "sparsity_target": args.sparsity, "sparsity": search["sparsity"], "baseline": search["baseline"],
         "num_candidates": len(search["candidates"]), **result,
         "candidate_s": search.get("candidate_seconds"), "cost": search["cost"],
-        "peak_memory_gib": torch.cuda.max_memory_allocated() / 2 ** 30,
-        "device": torch.cuda.get_device_name(0), "torch": torch.__version__, "python": platform.python_version(),
+        "peak_memory_gib": torch.cuda.max_memory_allocated() / 2 ** 30 if cuda else None,
+        "device": torch.cuda.get_device_name(0) if cuda else "cpu", "torch": torch.__version__, "python": platform.python_version(),
         "kinds": dict(profile.counts()),
     }
     (out / "profile_bench.json").write_text(json.dumps(report, indent=2))

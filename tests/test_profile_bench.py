@@ -1,0 +1,42 @@
+"""``benchmarks/profile_bench.py`` in its CPU smoke-test modes (small synthetic layout; tiny VGGT): the script runs
+against the current profiler API, writes its report and profile, and times the chosen profile against the
+baseline afterwards."""
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def run_bench(tmp_path, *args):
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    proc = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "profile_bench.py"), "--out", str(tmp_path),
+                           "--device", "cpu", "--scenes", "2", "--frames", "4", *args],
+                          env=env, capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert (tmp_path / "profile_bench_profile.yaml").is_file()
+    return json.loads((tmp_path / "profile_bench.json").read_text())
+
+
+def check(report, mode):
+    assert report["mode"] == mode and report["scenes"] == 2 and report["frames"] == 4
+    measured = report["cost"]["measured"]
+    assert measured["profile"] > 0 and measured["baseline"] > 0 and measured["device"].startswith("cpu")
+    assert report["total_s"] > 0 and report["device"] == "cpu" and report["kinds"]
+
+
+def test_profile_bench_synthetic_cpu_smoke(tmp_path):
+    report = run_bench(tmp_path, "--grid", "4", "6", "--layers", "2")
+    check(report, "synthetic")
+    assert report["tokens"] == 4 * (5 + 24) and len(report["scene_s"]) == 2
+
+
+def test_profile_bench_model_cpu_smoke(tmp_path):
+    pytest.importorskip("vggt", reason="the model mode runs the tiny VGGT")
+    report = run_bench(tmp_path, "--model", "vggt", "--tiny", "--image-hw", "56", "84")
+    check(report, "model")
+    assert len(report["dense_forward_s"]) == 2
