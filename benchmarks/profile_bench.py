@@ -22,7 +22,7 @@ Both write ``profile_bench.json`` (seconds per scene, per candidate, peak memory
 CPU smoke tests (tests/test_profile_bench.py)::
 
     PYTHONPATH=. python benchmarks/profile_bench.py --out DIR --device cpu --scenes 2 --frames 4 --grid 4 6 --layers 2
-    PYTHONPATH=. python benchmarks/profile_bench.py --out DIR --device cpu --model vggt --tiny --scenes 2 --frames 4 \
+    PYTHONPATH=. python benchmarks/profile_bench.py --out DIR --device cpu --model vggt --tiny --scenes 2 --frames 4 \\
         --image-hw 56 84
 """
 from __future__ import annotations
