@@ -110,8 +110,11 @@ def run_model(args, device) -> dict:
     with torch.no_grad(), torch.autocast(device.type, dtype=torch.bfloat16, enabled=device.type == "cuda"):
         for scene in scenes:  # kept on the host (10 scenes of 128 frames: 4 GB); moved one at a time
             call = (scene.args, scene.kwargs) if hasattr(scene, "args") else scene
-            args_on, kwargs_on = ([x.to(device) if isinstance(x, torch.Tensor) else x for x in call[0]],
-                                  {key: x.to(device) if isinstance(x, torch.Tensor) else x for key, x in call[1].items()})
+            def on_device(x):
+                return x.to(device) if isinstance(x, torch.Tensor) else x
+
+            args_on = [on_device(x) for x in call[0]]
+            kwargs_on = {key: on_device(x) for key, x in call[1].items()}
             synchronize()
             start = time.perf_counter()
             model(*args_on, **kwargs_on)
@@ -175,7 +178,8 @@ def main(argv=None) -> int:
         "num_candidates": len(search["candidates"]), **result,
         "candidate_s": search.get("candidate_seconds"), "cost": search["cost"],
         "peak_memory_gib": torch.cuda.max_memory_allocated() / 2 ** 30 if cuda else None,
-        "device": torch.cuda.get_device_name(0) if cuda else "cpu", "torch": torch.__version__, "python": platform.python_version(),
+        "device": torch.cuda.get_device_name(0) if cuda else "cpu", "torch": torch.__version__,
+        "python": platform.python_version(),
         "kinds": dict(profile.counts()),
     }
     (out / "profile_bench.json").write_text(json.dumps(report, indent=2))

@@ -188,7 +188,8 @@ def test_e2e_bench_runs_tiny_models_on_cpu(tmp_path):
     assert results["models"]["da3-giant"]["lean"]["keep_layers"]
     for name, entry in results["models"].items():
         runs = {(r["frames"], r["config"]): r for r in entry["runs"]}
-        expected = {"dense", "saf3r", "stride-0.20", "stride-0.99"} | ({"upstream"} if name in with_lean_path else set())
+        expected = {"dense", "saf3r", "stride-0.20", "stride-0.99"}
+        expected |= {"upstream"} if name in with_lean_path else set()
         assert {c for _, c in runs} == expected, name
         assert runs[(3, "dense")]["status"] == "skipped" and "--dense-max-frames" in runs[(3, "dense")]["reason"]
         assert runs[(2, "stride-0.99")]["status"] == "skipped"  # special tokens + anchor frame cap the sparsity
