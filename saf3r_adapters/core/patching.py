@@ -12,6 +12,7 @@ from saf3r_kernels import KernelContext, LayerPlan, TokenLayout, run_layer
 from saf3r_adapters.core.adapter import Adapter, Attend, AttnSite
 from saf3r_adapters.core.errors import Saf3rError
 from saf3r_adapters.core.loading import load_profile
+from saf3r_adapters.core.overrides import InstanceOverrides
 from saf3r_adapters.core.profile import Profile
 from saf3r_adapters.core.registry import get_registry
 
@@ -22,7 +23,7 @@ AttendFactory = Callable[[AttnSite, LayerPlan, Callable[[], KernelContext]], Att
 input's :class:`KernelContext` (layout, DINO features, index cache). The profiler uses it to score candidates."""
 
 
-class PatchHandle:
+class PatchHandle(InstanceOverrides):
     """A live patch of one model instance, returned by :func:`patch`. ``remove()`` (or leaving the ``with`` block)
     restores the model exactly: the patched modules' own ``forward`` and no hooks.
 
@@ -52,8 +53,7 @@ class PatchHandle:
         self.last_layout: TokenLayout | None = None
         self.last_anchor: torch.Tensor | None = None
         self._context: KernelContext | None = None
-        self._hooks: list[Any] = []
-        self._patched: list[nn.Module] = []
+        super().__init__()
         try:
             self._install(attend_factory)
         except BaseException:
@@ -74,8 +74,7 @@ class PatchHandle:
             plan = LayerPlan(self.profile.layers[site.layer])
             attend = (self._attend_fn(plan, site) if attend_factory is None
                       else attend_factory(site, plan, self._require_context))
-            site.module.forward = self.adapter.attention_forward(site, attend)
-            self._patched.append(site.module)
+            self.override(site.module, "forward", self.adapter.attention_forward(site, attend))
         layout_module = self.adapter.layout_module(self.model)
         self._hooks.append(layout_module.register_forward_pre_hook(self._begin_input, with_kwargs=True))
         self._hooks.append(layout_module.register_forward_hook(self._end_input))
@@ -156,12 +155,7 @@ class PatchHandle:
         self._undo()
 
     def _undo(self):
-        for module in self._patched:
-            module.__dict__.pop("forward", None)
-        self._patched.clear()
-        for hook in self._hooks:
-            hook.remove()
-        self._hooks.clear()
+        self.undo_overrides()
         self._context = None
 
     def __enter__(self) -> "PatchHandle":

@@ -3,17 +3,18 @@ instance, and hooks, all undone exactly by ``remove()``."""
 from __future__ import annotations
 
 import weakref
-from typing import Any, Callable, Iterable
+from typing import Callable, Iterable
 
 import torch
 from torch import nn
 
 from saf3r_adapters.core.errors import Saf3rError
+from saf3r_adapters.core.overrides import InstanceOverrides
 
 _LEAN: "weakref.WeakKeyDictionary[nn.Module, LeanPathHandle]" = weakref.WeakKeyDictionary()
 
 
-class LeanPathHandle:
+class LeanPathHandle(InstanceOverrides):
     """A live lean path on one model instance.
 
     Subclasses build the replacement methods and pass them with the module they replace them on (``owner``,
@@ -32,12 +33,12 @@ class LeanPathHandle:
         if replaced:
             raise Saf3rError(f"{what}: {owner_name or type(owner).__name__}.{replaced[0]} is already replaced on "
                              "this instance (another patch?)")
-        self._owner, self._names = owner, tuple(overrides)
-        self._hooks: list[Any] = []
+        super().__init__()
+        self._owner = owner
         self.last_kept_bytes: int | None = None
         self.last_kept_dtype: torch.dtype | None = None
         for name, fn in overrides.items():
-            setattr(owner, name, fn)
+            self.override(owner, name, fn)
         _LEAN[owner] = self
 
     def note_kept(self, tensors: Iterable[torch.Tensor]) -> None:
@@ -54,11 +55,7 @@ class LeanPathHandle:
         """Restore the model exactly (class methods, no hooks). Calling it twice is harmless."""
         if self.active:
             del _LEAN[self._owner]
-            for name in self._names:
-                self._owner.__dict__.pop(name, None)
-        for hook in self._hooks:
-            hook.remove()
-        self._hooks.clear()
+        self.undo_overrides()
 
     def __enter__(self) -> "LeanPathHandle":
         return self
