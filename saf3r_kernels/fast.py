@@ -210,8 +210,7 @@ def dino_local_index(spec: DinoTopK, q, k, ctx: KernelContext) -> torch.Tensor:
                                       dtype=dtype).flatten(2)
 
     rows = ctx.cached(("fast_dino_index", spec.source, spec.topk), build)
-    return triton_dino.index_view(rows, s, min(spec.topk, p)) if triton_dino is not None else rows.unflatten(
-        2, (s, min(spec.topk, p)))
+    return triton_dino.index_view(rows, s, min(spec.topk, p))  # only reached with Triton (dino_topk's fast path)
 
 
 def dino_lists(spec: DinoTopK, q, k, ctx: KernelContext):

@@ -23,8 +23,6 @@ class LeanHandle(LeanPathHandle):
     The features are kept as produced (fp32 under the model's own forward: its heads run with autocast off).
     """
 
-    dtype = None
-
     def __init__(self, vit: nn.Module, keep_layers: Iterable[int]):
         self._vit, self.keep_layers = vit, tuple(keep_layers)
         super().__init__(vit, {"get_intermediate_layers": self._get_intermediate_layers},
