@@ -204,6 +204,21 @@ class _Timer:
         return time.perf_counter() - begin
 
 
+def random_layer(layout: TokenLayout, heads: int, head_dim: int, device: torch.device, dtype: torch.dtype,
+                 seed: int = 0) -> tuple[torch.Tensor, ...]:
+    """``(q, k, v [1, H, N, D], dino [1, S, P, C])`` random inputs of one global layer at ``layout``: q and k share
+    a low-rank component so that attention is not uniform."""
+    gen = torch.Generator(device=device).manual_seed(seed)
+
+    def rand(*shape):
+        return torch.randn(*shape, generator=gen, device=device, dtype=dtype)
+
+    shared = rand(1, heads, 1, head_dim)
+    n = layout.num_tokens
+    q, k, v = rand(1, heads, n, head_dim) + shared, rand(1, heads, n, head_dim) + shared, rand(1, heads, n, head_dim)
+    return q, k, v, rand(1, layout.num_frames, layout.num_patches, DINO_FEATURE_DIM)
+
+
 def measure_latency_table(device: torch.device | str, layout: TokenLayout | None = None,
                           num_heads: int | None = None, head_dim: int | None = None,
                           dtype: torch.dtype | None = None, backend: str = "auto", repeats: int = 7,
@@ -211,26 +226,18 @@ def measure_latency_table(device: torch.device | str, layout: TokenLayout | None
                           seed: int = 0) -> LatencyTable:
     """Measure a :class:`LatencyTable` on ``device``.
 
-    Each spec runs on one global layer of random q/k/v (a shared low-rank component so that attention is not
-    uniform) with the default layout and shape of the device type (see the module docstring) unless given. Per
-    spec: one first call (timed apart), then the median of ``repeats`` calls with the per-input context kept (the
-    steady state: DINO index and lists cached) and, for ``dino_topk``, the median of ``repeats`` calls on a fresh
-    context; their difference is the per-input build. Dense SDPA is timed the same way, as the unit.
+    Each spec runs on one global layer of random q/k/v (:func:`random_layer`) with the default layout and shape of
+    the device type (see the module docstring) unless given. Per spec: one first call (timed apart), then the median
+    of ``repeats`` calls with the per-input context kept (the steady state: DINO index and lists cached) and, for
+    ``dino_topk``, the median of ``repeats`` calls on a fresh context; their difference is the per-input build.
+    Dense SDPA is timed the same way, as the unit.
     """
     device = torch.device(device)
     cuda = device.type == "cuda"
     layout = layout or (CUDA_LAYOUT if cuda else CPU_LAYOUT)
     heads, dim = (num_heads or (CUDA_SHAPE if cuda else CPU_SHAPE)[0]), (head_dim or (CUDA_SHAPE if cuda else CPU_SHAPE)[1])
     dtype = dtype or (torch.bfloat16 if cuda else torch.float32)
-    gen = torch.Generator(device=device).manual_seed(seed)
-    n = layout.num_tokens
-
-    def rand(*shape):
-        return torch.randn(*shape, generator=gen, device=device, dtype=dtype)
-
-    shared = rand(1, heads, 1, dim)
-    q, k, v = rand(1, heads, n, dim) + shared, rand(1, heads, n, dim) + shared, rand(1, heads, n, dim)
-    dino = rand(1, layout.num_frames, layout.num_patches, DINO_FEATURE_DIM)
+    q, k, v, dino = random_layer(layout, heads, dim, device, dtype, seed)
     timer = _Timer(device)
 
     def context():
@@ -275,22 +282,13 @@ def measure_global_attention(layers: Sequence[Sequence[KernelSpec]], layout: Tok
                              device: torch.device | str, dtype: torch.dtype | None = None, backend: str = "auto",
                              repeats: int = 3, seed: int = 0) -> float:
     """Seconds of one forward's global attention with the per-layer head kernels ``layers`` (a profile's
-    ``layers``) at ``layout``: every layer's plan on one set of random ``[1, H, N, D]`` q/k/v (bf16 on CUDA, fp32
-    elsewhere) and random DINO features, one :class:`KernelContext` per forward (per-input indices built once, as at
-    inference); the median of ``repeats`` forwards after a first one (compiles, timed apart by the caller if needed).
-    What a profile's measured time is compared on: the chosen profile against its uniform baseline."""
+    ``layers``) at ``layout``: every layer's plan on one :func:`random_layer` (bf16 on CUDA, fp32 elsewhere), one
+    :class:`KernelContext` per forward (per-input indices built once, as at inference); the median of ``repeats``
+    forwards after a first one (compiles, timed apart by the caller if needed). What a profile's measured time is
+    compared on: the chosen profile against its uniform baseline."""
     device = torch.device(device)
     dtype = dtype or (torch.bfloat16 if device.type == "cuda" else torch.float32)
-    heads = len(layers[0])
-    gen = torch.Generator(device=device).manual_seed(seed)
-
-    def rand(*shape):
-        return torch.randn(*shape, generator=gen, device=device, dtype=dtype)
-
-    shared = rand(1, heads, 1, head_dim)
-    n = layout.num_tokens
-    q, k, v = rand(1, heads, n, head_dim) + shared, rand(1, heads, n, head_dim) + shared, rand(1, heads, n, head_dim)
-    dino = rand(1, layout.num_frames, layout.num_patches, DINO_FEATURE_DIM)
+    q, k, v, dino = random_layer(layout, len(layers[0]), head_dim, device, dtype, seed)
     plans = [LayerPlan(specs) for specs in layers]
     timer = _Timer(device)
 
