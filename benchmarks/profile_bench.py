@@ -36,7 +36,7 @@ from pathlib import Path
 import torch
 
 from saf3r_adapters.profiling.latency import latency_table
-from saf3r_adapters.profiling.profiler import layout_from_dict, profile_model, profile_qkv
+from saf3r_adapters.profiling.profiler import layout_from_dict, profile_model, profile_qkv, scene_call
 from saf3r_kernels import TokenLayout
 
 VGGT_LAYERS, VGGT_HEADS, VGGT_HEAD_DIM, VGGT_SPECIAL, DINO_DIM = 24, 16, 64, 5, 1024
@@ -108,13 +108,8 @@ def run_model(args, device) -> dict:
         scenes = [adapter.example_inputs(model, args.frames, (height, width)) for _ in range(args.scenes)]
     dense_s = []
     with torch.no_grad(), torch.autocast(device.type, dtype=torch.bfloat16, enabled=device.type == "cuda"):
-        for scene in scenes:  # kept on the host (10 scenes of 128 frames: 4 GB); moved one at a time
-            call = (scene.args, scene.kwargs) if hasattr(scene, "args") else scene
-            def on_device(x):
-                return x.to(device) if isinstance(x, torch.Tensor) else x
-
-            args_on = [on_device(x) for x in call[0]]
-            kwargs_on = {key: on_device(x) for key, x in call[1].items()}
+        for i, scene in enumerate(scenes):  # kept on the host (10 scenes of 128 frames: 4 GB); moved one at a time
+            _, args_on, kwargs_on = scene_call(scene, i, device)
             synchronize()
             start = time.perf_counter()
             model(*args_on, **kwargs_on)

@@ -673,7 +673,7 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
     handle = PatchHandle(model, adapter, dense, backend, attend_factory=attend_factory)
     try:
         for i, scene in enumerate(calibration):
-            name, args, kwargs = _scene_call(scene, i, device)
+            name, args, kwargs = scene_call(scene, i, device)
             names.append(name)
             bar.set_description(f"profiling {name}")
             autocast = (torch.autocast(device.type, dtype=autocast_dtype) if autocast_dtype is not None
@@ -697,7 +697,9 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
     return profile
 
 
-def _scene_call(scene, index: int, device) -> tuple[str, tuple, dict]:
+def scene_call(scene, index: int, device) -> tuple[str, tuple, dict]:
+    """``(name, args, kwargs)`` of calibration scene number ``index`` (any form :func:`profile_model` takes), its
+    tensors moved to ``device``: the call ``model(*args, **kwargs)``."""
     if isinstance(scene, CalibrationScene):
         name, args, kwargs = scene.name, scene.args, scene.kwargs
     elif isinstance(scene, torch.Tensor):
