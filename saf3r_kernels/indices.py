@@ -59,16 +59,15 @@ def qprobe_scores(q: torch.Tensor, k: torch.Tensor) -> torch.Tensor:
     return scores
 
 
-def qprobe_keys(spec: QProbeTopK, q: torch.Tensor, k: torch.Tensor, layout: TokenLayout,
-                extra: torch.Tensor | None = None) -> torch.Tensor:
+def qprobe_keys(spec: QProbeTopK, q: torch.Tensor, k: torch.Tensor, ctx) -> torch.Tensor:
     """``[B, H, L]`` kept key positions per head: the top q̄·k keys plus the kept special / anchor tokens
-    (``extra``: their :func:`extra_keys`, computed here when not given).
+    (:func:`extra_keys_for` of the input's :class:`KernelContext` ``ctx``).
 
     Extra tokens are forced in by an infinite score, so every head keeps the same number L of distinct keys.
     """
+    layout = ctx.layout
     scores = qprobe_scores(q, k)
-    if extra is None:
-        extra = extra_keys(layout, spec.keep_special, spec.keep_anchor, q.device)
+    extra = extra_keys_for(spec, ctx, q.device)
     if extra.numel():
         scores[..., extra] = float("inf")
     num_keys = min(layout.num_tokens, spec.num_selected(layout) + extra.numel())

@@ -39,7 +39,7 @@ def shared_keys(spec: Stride | AnchorFrame, q, k, v, ctx: KernelContext):
 
 
 def qprobe_topk(spec: QProbeTopK, q, k, v, ctx: KernelContext):
-    index = indices.qprobe_keys(spec, q, k, ctx.layout, indices.extra_keys_for(spec, ctx, q.device))
+    index = indices.qprobe_keys(spec, q, k, ctx)
     return F.scaled_dot_product_attention(q, gather_keys(k, index), gather_keys(v, index))
 
 
