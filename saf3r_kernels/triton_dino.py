@@ -168,13 +168,64 @@ def tile_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torch
     )
 
 
-@triton.jit(do_not_specialize=["num_extra", "keys_per_query"])
+@triton.jit
+def _own_keys_step(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, index_row, col_ok, own, j0,
+                   keys_per_query, topk, frame_len, frame_skip, offs_d, qk_scale, J: tl.constexpr,
+                   BN: tl.constexpr, DOT_PRECISION: tl.constexpr):
+    """Block-diagonal step: column c holds key ``j0 + c % J`` of tile query ``c // J`` (``own`` masks the rest)."""
+    j = j0 + tl.arange(0, BN) % J
+    ok = col_ok & (j < keys_per_query)
+    local = tl.load(index_row + j, mask=ok, other=0).to(tl.int64)
+    kpos = (j // topk).to(tl.int64) * frame_len + frame_skip + local
+    return _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, kpos, ok,
+                         own & ok[None, :], offs_d, qk_scale, DOT_PRECISION)
+
+
+@triton.jit
+def _shared_keys_step(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, Index, b, stride_ib,
+                      stride_iq, patch, row_ok, f0, num_frames, P, topk, frame_len, frame_skip, offs_d, qk_scale,
+                      KP: tl.constexpr, FRAMES: tl.constexpr, BN: tl.constexpr, DOT_PRECISION: tl.constexpr):
+    """Deduplicated step over frames ``f0 .. f0 + FRAMES``: the tile's candidate keys (every query's own Top-K in
+    those frames) are sorted, duplicates dropped and the distinct ones packed first, then attended ``BN`` at a
+    time, each query masked to its own keys. Neighbouring queries share most keys, so far fewer than
+    ``BM·FRAMES·K`` keys are loaded and scored; every query still attends exactly its own keys, once each."""
+    BM: tl.constexpr = q.shape[0]
+    W: tl.constexpr = FRAMES * KP
+    C: tl.constexpr = BM * W
+    NONE: tl.constexpr = 2147483647  # sorts after every key id (S·P < 2**31)
+    offs_w = tl.arange(0, W)
+    frame = f0 + offs_w // KP
+    slot = offs_w % KP
+    ok = row_ok[:, None] & ((slot < topk) & (frame < num_frames))[None, :]
+    local = tl.load(Index + b * stride_ib + patch[:, None] * stride_iq + (frame * topk + slot)[None, :], mask=ok,
+                    other=0).to(tl.int32)
+    ids = tl.where(ok, frame[None, :].to(tl.int32) * P + local, NONE)  # [BM, W] key ids frame·P + patch
+    ordered = tl.sort(tl.reshape(ids, [C]))
+    pos = tl.arange(0, C)
+    first = (pos == 0) | (ordered != tl.gather(ordered, tl.maximum(pos - 1, 0), 0))
+    distinct = tl.sort(tl.where(first, ordered, NONE))  # the distinct ids first, ascending
+    num_distinct = tl.sum((distinct != NONE).to(tl.int32), 0)
+    chunks = tl.reshape(distinct, [C // BN, BN])
+    chunk_row = tl.arange(0, C // BN)
+    for c in range(0, tl.cdiv(num_distinct, BN)):
+        key = tl.sum(tl.where(chunk_row[:, None] == c, chunks, 0), 0)  # [BN] row c of the packed ids
+        key_ok = key != NONE
+        key = tl.where(key_ok, key, 0)
+        own = tl.max((ids[:, :, None] == key[None, None, :]).to(tl.int32), 1) > 0  # [BM, BN] query owns key
+        kpos = (key // P).to(tl.int64) * frame_len + frame_skip + (key % P)
+        acc, m_i, l_i = _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, kpos, key_ok,
+                                      own & key_ok[None, :], offs_d, qk_scale, DOT_PRECISION)
+    return acc, m_i, l_i
+
+
+@triton.jit(do_not_specialize=["num_extra", "num_frames"])
 def _query_attention_kernel(
     Q, K, V, O, Index,
     stride_qb, stride_qh, stride_qn, stride_kb, stride_kh, stride_kn,
     stride_vb, stride_vh, stride_vn, stride_ob, stride_oh, stride_on, stride_ib, stride_iq,
-    TileRows, Extra, num_extra, H, P, frame_len, frame_skip, keys_per_query, topk, qk_scale,
-    D: tl.constexpr, BM: tl.constexpr, J: tl.constexpr, BN: tl.constexpr, DOT_PRECISION: tl.constexpr,
+    TileRows, Extra, num_extra, H, P, frame_len, frame_skip, num_frames, topk, qk_scale,
+    D: tl.constexpr, BM: tl.constexpr, J: tl.constexpr, BN: tl.constexpr, SHARED: tl.constexpr,
+    KP: tl.constexpr, FRAMES: tl.constexpr, DOT_PRECISION: tl.constexpr,
 ):
     tile = tl.program_id(0)  # fastest: the programs in flight are neighbouring tiles of one head, sharing keys
     bh = tl.program_id(1)
@@ -194,41 +245,57 @@ def _query_attention_kernel(
     l_i = tl.zeros([BM], tl.float32)
     acc = tl.zeros([BM, D], tl.float32)
 
-    # Column c of a step holds key j0 + c % J of tile query c // J: the score tile is masked to its block diagonal.
-    offs_n = tl.arange(0, BN)
-    col_query = offs_n // J
-    col_slot = offs_n % J
-    col_patch = tl.load(TileRows + tile * BM + col_query)
-    col_ok = col_patch >= 0
-    index_row = Index + b * stride_ib + tl.where(col_ok, col_patch, 0).to(tl.int64) * stride_iq
-    own = col_query[None, :] == offs_m[:, None]
-    for j0 in range(0, keys_per_query, J):
-        j = j0 + col_slot
-        ok = col_ok & (j < keys_per_query)
-        local = tl.load(index_row + j, mask=ok, other=0).to(tl.int64)
-        kpos = (j // topk).to(tl.int64) * frame_len + frame_skip + local
-        acc, m_i, l_i = _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, kpos, ok,
-                                      own & ok[None, :], offs_d, qk_scale, DOT_PRECISION)
+    if SHARED:
+        for f0 in range(0, num_frames, FRAMES):
+            acc, m_i, l_i = _shared_keys_step(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, Index,
+                                              b, stride_ib, stride_iq, patch, row_ok, f0, num_frames, P, topk,
+                                              frame_len, frame_skip, offs_d, qk_scale, KP, FRAMES, BN,
+                                              DOT_PRECISION)
+    else:
+        offs_n = tl.arange(0, BN)
+        col_query = offs_n // J
+        col_patch = tl.load(TileRows + tile * BM + col_query)
+        col_ok = col_patch >= 0
+        index_row = Index + b * stride_ib + tl.where(col_ok, col_patch, 0).to(tl.int64) * stride_iq
+        own = col_query[None, :] == offs_m[:, None]
+        for j0 in range(0, num_frames * topk, J):
+            acc, m_i, l_i = _own_keys_step(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, index_row,
+                                           col_ok, own, j0, num_frames * topk, topk, frame_len, frame_skip, offs_d,
+                                           qk_scale, J, BN, DOT_PRECISION)
     acc, m_i, l_i = _attend_extra(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, Extra, num_extra,
                                   row_ok, offs_d, qk_scale, BN, DOT_PRECISION)
     _store_rows(O, acc, l_i, b, h, rows, row_ok, stride_ob, stride_oh, stride_on, offs_d)
 
 
+SHARED_KEY_COLUMNS = 128
+"""Candidate keys one deduplicated step of :func:`query_attention` sorts (the tile's 16 queries × K keys × frames;
+a power of two): 2 frames at K = 4."""
+SHARED_KEY_BLOCK = 32
+"""Distinct keys one deduplicated step attends at a time (the ``tl.dot`` width)."""
+
+
 def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torch.Tensor, tile_rows: torch.Tensor,
                     index: torch.Tensor, num_patches: int, frame_len: int, frame_skip: int,
-                    extra: torch.Tensor) -> None:
+                    extra: torch.Tensor, shared_keys: bool = False) -> None:
     """Token-mode ``dino_topk``: write into ``out`` the attention of every patch query over its own per-frame
     Top-K keys (and ``extra``); other rows of ``out`` are left untouched.
+
+    Two schedules of the same attention. Block diagonal (default): each step scores 8 keys of every tile query
+    in one ``[16, 128]`` dot masked to each query's own columns (15/16 of the dot is masked). ``shared_keys``:
+    each step sorts the tile's candidate keys of a few frames, drops duplicates, and scores only the distinct ones
+    (``[16, 32]`` dots masked to ownership), so it loads and scores less where neighbouring queries share keys
+    (DINO correspondences of a spatially coherent tile) and pays for two small sorts per step where they do not.
 
     Args:
         q, k, v, out: ``[B, H, N, D]``, last dimension contiguous, D a power of two ≥ 16.
         tile_rows: ``[num_tiles, QUERY_TILE]`` int32 patch query ids ``frame·P + patch`` (-1 = padding), spatially
             coherent tiles (``fast._token_tiles``).
         index: ``[B, S·P, S, K]`` per-frame Top-K patch ids (0..P-1) inside each key frame, int16 or int32,
-            contiguous in its last two dimensions.
+            contiguous in its last two dimensions; a query's keys in one frame are distinct.
         num_patches, frame_len, frame_skip: P, tokens per frame, special tokens before a frame's patches: the patch
             p of frame f is sequence position ``f·frame_len + frame_skip + p``.
         extra: ``[E]`` int32 keys every patch query also attends (may be empty).
+        shared_keys: use the deduplicated schedule.
     """
     b, h, n, d = q.shape
     num_tiles, bm = tile_rows.shape
@@ -236,18 +303,23 @@ def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torc
     _check_attention_inputs("query_attention", q, k, v, out, tile_rows)
     if index.stride(3) != 1 or index.stride(2) != topk:
         raise ValueError("query_attention: index must be contiguous in its last two dimensions")
+    if num_patches * num_frames >= 2 ** 31:
+        raise ValueError("query_attention: S·P must be below 2**31")
     if num_tiles == 0:
         return
+    key_slots = triton.next_power_of_2(topk)
+    frames = max(1, SHARED_KEY_COLUMNS // (bm * key_slots))
+    block = SHARED_KEY_BLOCK if shared_keys else bm * QUERY_KEYS_PER_STEP
     extra_ptr = extra if extra.numel() else tile_rows  # any valid pointer; never read when num_extra == 0
     _query_attention_kernel[(num_tiles, b * h)](
         q, k, v, out, index,
         q.stride(0), q.stride(1), q.stride(2), k.stride(0), k.stride(1), k.stride(2),
         v.stride(0), v.stride(1), v.stride(2), out.stride(0), out.stride(1), out.stride(2),
         index.stride(0), index.stride(1),
-        tile_rows, extra_ptr, extra.numel(), h, num_patches, frame_len, frame_skip, num_frames * topk, topk,
+        tile_rows, extra_ptr, extra.numel(), h, num_patches, frame_len, frame_skip, num_frames, topk,
         LOG2E / math.sqrt(d),
-        D=d, BM=bm, J=QUERY_KEYS_PER_STEP, BN=bm * QUERY_KEYS_PER_STEP, DOT_PRECISION=_dot_precision(q.dtype),
-        **_launch(4, 2),
+        D=d, BM=bm, J=QUERY_KEYS_PER_STEP, BN=block, SHARED=shared_keys, KP=key_slots, FRAMES=frames,
+        DOT_PRECISION=_dot_precision(q.dtype), **_launch(4, 2),
     )
 
 

@@ -136,19 +136,25 @@ def _dino_case(spec, layout, dtype, heads=2, features=None):
     return _two_x(spec, layout, q, k, v, out, local_index=fast.dino_local_index(spec, q, k, ctx))
 
 
-def _query_attention_case(layout, dtype, topk, with_extra):
+def _query_attention_case(layout, dtype, topk, with_extra, shared_keys=False, coherent=False):
     """``(kernel error, same-dtype baseline error)`` against the float64 oracle for token-mode attention over a
-    given per-frame index (random distinct keys per query and frame), patch rows only."""
+    given per-frame index, patch rows only: random distinct keys per query and frame, or (``coherent``) patch p's
+    keys ``p .. p + K - 1`` in every frame, so that neighbouring queries share most of them."""
     from saf3r_kernels import fast, triton_dino
 
     gen = torch.Generator().manual_seed(topk)
     q, k, v = (x * 2 for x in _qkv(layout, batch=2, heads=2, dim=32, dtype=dtype, seed=3))
     s, p = layout.num_frames, layout.num_patches
-    index = torch.rand(2, s * p, s, p, generator=gen).argsort(-1)[..., :topk].to(torch.int16).contiguous()
+    if coherent:
+        own = (torch.arange(s * p) % p).view(1, s * p, 1, 1) + torch.arange(topk).view(1, 1, 1, topk)
+        index = (own % p).expand(2, s * p, s, topk).to(torch.int16).contiguous()
+    else:
+        index = torch.rand(2, s * p, s, p, generator=gen).argsort(-1)[..., :topk].to(torch.int16).contiguous()
     extra = layout.special_index(torch.device("cpu")) if with_extra else torch.empty(0, dtype=torch.long)
     out = torch.zeros_like(v)
     triton_dino.query_attention(q, k, v, out, fast._query_tiles(layout, torch.device("cpu")), index, p,
-                                layout.tokens_per_frame, layout.special_before, extra.to(torch.int32))
+                                layout.tokens_per_frame, layout.special_before, extra.to(torch.int32),
+                                shared_keys=shared_keys)
     patch = layout.patch_index(torch.device("cpu")).flatten()
     keys = (index.long() + layout.patch_index(torch.device("cpu"))[:, 0].view(1, 1, s, 1)).flatten(2)
     allowed = torch.zeros(2, s * p, layout.num_tokens, dtype=torch.bool).scatter_(2, keys, True)
@@ -213,6 +219,13 @@ def _interpreter_cases():
                 name = f"query_attention-k{topk}{'-extra' if with_extra else ''}-{tag}"
                 cases.append((name, lambda dtype=dtype, topk=topk, with_extra=with_extra: _query_attention_case(
                     LAYOUTS["vggt_like"], dtype, topk, with_extra), "2x"))
+        # The deduplicated schedule (slow under the interpreter: its sorts): shared and unshared keys, K < and =
+        # its key slots, with and without extra keys.
+        for topk, with_extra, coherent in ((3, True, False), (4, False, True)):
+            name = f"query_attention_shared-k{topk}{'-extra' if with_extra else ''}{'-coherent' * coherent}-{tag}"
+            cases.append((name, lambda dtype=dtype, topk=topk, with_extra=with_extra, coherent=coherent:
+                          _query_attention_case(LAYOUTS["vggt_like"], dtype, topk, with_extra, shared_keys=True,
+                                                coherent=coherent), "2x"))
         if dtype == torch.float32:
             cases.append(("per_frame_topk_rows-layout", _index_rows_case, 0.0))
         for channels in TOPK_CHANNELS:

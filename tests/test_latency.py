@@ -203,3 +203,13 @@ def test_the_latency_table_script_runs_end_to_end(tmp_path, monkeypatch, capsys)
     assert module.main(["--out", str(tmp_path / "s.json"), "--device", "cpu", "--repeats", "1", "--kinds",
                         "stride"]) == 0
     assert set(LatencyTable.load(tmp_path / "s.json").entries) == {"stride-s8"}
+
+
+@pytest.mark.parametrize("path", sorted(latency_module.SHIPPED_DIR.glob("latency-*.json")), ids=lambda p: p.name)
+def test_shipped_tables_load_and_price_every_default_candidate(path):
+    table = LatencyTable.load(path)
+    assert path.name == f"latency-{table.device}.json" and table.measured.get("card")
+    layout = TokenLayout(64, (28, 37), special_before=5)
+    for spec in EVERY_VARIANT:
+        ratio = table.time_ratio(spec, layout, table.head_dim)
+        assert 0 < ratio < table.time_ratio(Dense(), layout, table.head_dim) * 5, spec.label

@@ -261,7 +261,9 @@ def uniception_attention_forward(attn: nn.Module, attend: Attend) -> Callable:
         q, k, v = qkv.unbind(0)
         q, k = attn.q_norm(q), attn.k_norm(k)
         if attn.custom_positional_encoding is not None:
-            q, k = attn.custom_positional_encoding(q, xpos), attn.custom_positional_encoding(k, xpos)
+            # One at a time (see saf3r_adapters.kit.attention): the normed q must not outlive its encoding.
+            q = attn.custom_positional_encoding(q, xpos)
+            k = attn.custom_positional_encoding(k, xpos)
         # The two q scalings below are upstream's expressions, kept as written so results match bit for bit.
         if attn.use_scalable_softmax:
             q = q * torch.log(torch.tensor(n, device=q.device))

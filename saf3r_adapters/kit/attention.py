@@ -49,7 +49,10 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
             if cast_qk_to_v:
                 q, k = q.to(v.dtype), k.to(v.dtype)
             if rope is not None and pos is not None:
-                q, k = rope(q, pos), rope(k, pos)
+                # One at a time, as upstream does: `q, k = rope(q), rope(k)` would keep the normed q alive through
+                # k's RoPE, a q-sized fp32 tensor above dense's peak (VGGT's peak is there: 0.4 GiB at 200 frames).
+                q = rope(q, pos)
+                k = rope(k, pos)
             return q, k
 
         if not chunked:
