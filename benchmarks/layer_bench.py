@@ -25,6 +25,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import statistics
 import subprocess
 import sys
@@ -51,8 +52,11 @@ KINDS = {
     "own_frame": OwnFrame(),
     "broadcast_anchor": BroadcastAnchor(),
     "dino-token": DinoTopK(topk=4, source="qk", keep_special=False),
+    "dino-token-shared": DinoTopK(topk=4, source="qk", keep_special=False),
     "dino-block64": DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=False),
 }
+TOKEN_SCHEDULE = {"dino-token-shared": "shared_keys"}
+"""Kinds timed with another token-mode schedule than the default (``fast.token_schedule``)."""
 ORACLE_ROWS = (48, 16)  # sampled patch and special query rows per check
 
 
@@ -239,16 +243,21 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
     token_mode = isinstance(spec, DinoTopK) and spec.mode == "token"
     row = {"kind": name, "spec": spec.label, "inputs": inputs, "frames": frames, "tokens": layout.num_tokens,
            "heads": heads, **({"tile": triton_dino.QUERY_TILE} if token_mode else {})}
+    if token_mode:
+        row["schedule"] = TOKEN_SCHEDULE.get(name, fast.TOKEN_SCHEDULES[0])
+        os.environ["SAF3R_DINO_SCHEDULE"] = row["schedule"]
     try:
         if isinstance(spec, DinoTopK):
             row["index_s"] = timed(lambda: fast.dino_local_index(spec, q, k, KernelContext(layout)), max_reps=3)
             local = fast.dino_local_index(spec, q, k, ctx)
             row["index_mbytes"] = local.numel() * local.element_size() / 1e6
             row["keys_per_query_kept"] = spec.keys_per_patch_query(layout)
-            if token_mode:  # query_attention: each 16-query tile scores 16x its own keys (block diagonal)
+            if token_mode and row["schedule"] == "block_diagonal":  # each 16-query tile scores 16x its own keys
                 row["processed_patch_flops"] = (4.0 * layout.num_frames * layout.num_patches * HEAD_DIM * heads
                                                 * triton_dino.QUERY_TILE
                                                 * (spec.keys_per_patch_query(layout)))
+            elif token_mode:  # shared keys: a step scores the tile's distinct keys of its frames
+                row["distinct_keys_per_tile_frame"] = distinct_keys_per_tile_frame(local, layout, gen)
             else:
                 row["index_and_lists_s"] = timed(
                     lambda: fast.dino_lists(spec, q, k, KernelContext(layout)), max_reps=3)
@@ -278,6 +287,20 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
         special_flops = 4.0 * special_q * math.ceil(layout.num_tokens / spec.special_stride) * HEAD_DIM * heads
         row["tflops_on_processed"] = (row["processed_patch_flops"] + special_flops) / t / 1e12
     bench.record("kinds", row)
+
+
+def distinct_keys_per_tile_frame(local_index: torch.Tensor, layout: TokenLayout, gen, tiles: int = 256) -> float:
+    """Mean number of distinct keys among a query tile's per-frame Top-K lists (out of tile·K), over a sample of
+    tiles and every frame: what the shared-key schedule loads and scores per tile and frame."""
+    from saf3r_kernels import fast
+
+    tile_rows = fast._query_tiles(layout, local_index.device).long()
+    pick = tile_rows[torch.randperm(tile_rows.shape[0], device=local_index.device, generator=gen)[:tiles]]
+    keys = local_index[0][pick.clamp(min=0)].long()  # [tiles, 16, S, K]
+    keys = torch.where((pick >= 0)[:, :, None, None], keys, -1).transpose(1, 2).flatten(2)  # [tiles, S, 16·K]
+    ordered = keys.sort(-1).values
+    distinct = (ordered[..., 1:] != ordered[..., :-1]).sum(-1) + 1 - (ordered[..., 0] < 0).long()
+    return distinct.double().mean().item()
 
 
 def index_rows(bench: Bench, frames: int, original: Path | None, gen) -> None:
@@ -485,8 +508,9 @@ def main(argv=None) -> int:
                 kind_row(bench, name, KINDS[name], frames, dense, gen)
                 if isinstance(KINDS[name], DinoTopK):
                     kind_row(bench, name, KINDS[name], frames, dense, gen, inputs="planted")
-            if "dino-token" in kinds:
-                kind_row(bench, "dino-token", KINDS["dino-token"], frames, dense, gen, heads=1)
+            for name in ("dino-token", "dino-token-shared"):
+                if name in kinds:
+                    kind_row(bench, name, KINDS[name], frames, dense, gen, heads=1)
         if 500 in sizes:
             index_rows(bench, 500, args.original, gen)
         if args.profile:

@@ -18,6 +18,7 @@ Everything but ``dino_topk`` is plain PyTorch and runs on any device (tests call
 from __future__ import annotations
 
 import math
+import os
 
 import torch
 import torch.nn.functional as F
@@ -233,6 +234,20 @@ def dino_lists(spec: DinoTopK, q, k, ctx: KernelContext):
     return ctx.cached(("fast_dino_lists", spec.source, spec.topk, spec.block), build)
 
 
+TOKEN_SCHEDULES = ("block_diagonal", "shared_keys")
+"""The token-mode kernel's two schedules (:func:`triton_dino.query_attention`); the same attention, bit for bit
+up to summation order."""
+
+
+def token_schedule() -> str:
+    """``$SAF3R_DINO_SCHEDULE``, else ``block_diagonal``: the schedule the GPU measurements in BENCHMARKS.md ran.
+    ``shared_keys`` (sort and deduplicate the tile's keys per step) is for measuring against it."""
+    schedule = os.environ.get("SAF3R_DINO_SCHEDULE") or TOKEN_SCHEDULES[0]
+    if schedule not in TOKEN_SCHEDULES:
+        raise ValueError(f"SAF3R_DINO_SCHEDULE={schedule!r}: expected one of {', '.join(TOKEN_SCHEDULES)}")
+    return schedule
+
+
 def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
     """Token mode: :func:`triton_dino.query_attention` straight from the per-frame index (exact per query, no
     memory beyond the index). Block mode: :func:`triton_dino.tile_attention` over each block's union list."""
@@ -248,7 +263,7 @@ def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
         index = dino_local_index(spec, q, k, ctx)
         tiles = ctx.keys("query_tiles", lambda: _query_tiles(lay, q.device))
         triton_dino.query_attention(q, k, v, out, tiles, index, lay.num_patches, lay.tokens_per_frame,
-                                    lay.special_before, extra)
+                                    lay.special_before, extra, shared_keys=token_schedule() == "shared_keys")
         return out
     tile_rows, start, stop, keys = dino_lists(spec, q, k, ctx)
     triton_dino.tile_attention(q, k, v, out, tile_rows, start, stop, keys, extra)

@@ -104,6 +104,16 @@ def test_union_lists_block_mode_matches_reference_membership(block):
             assert torch.equal(listed, members[batch, reference_block[g]].nonzero().flatten())
 
 
+def test_an_unknown_token_schedule_is_one_clear_error(monkeypatch):
+    from saf3r_kernels import fast
+
+    monkeypatch.setenv("SAF3R_DINO_SCHEDULE", "fastest")
+    with pytest.raises(ValueError, match="SAF3R_DINO_SCHEDULE='fastest': expected one of block_diagonal, shared"):
+        fast.token_schedule()
+    monkeypatch.delenv("SAF3R_DINO_SCHEDULE")
+    assert fast.token_schedule() == "block_diagonal"
+
+
 def test_token_tiles_are_spatially_coherent():
     from saf3r_kernels import fast
 
@@ -134,6 +144,15 @@ def _dino_case(spec, layout, dtype, heads=2, features=None):
     ctx = KernelContext(layout, dino_features=features)
     out = fast.dino_topk(spec, q, k, v, ctx)
     return _two_x(spec, layout, q, k, v, out, local_index=fast.dino_local_index(spec, q, k, ctx))
+
+
+def _with_schedule(schedule, case, *args):
+    """``case(*args)`` with ``$SAF3R_DINO_SCHEDULE`` set to ``schedule`` (``fast.token_schedule``)."""
+    os.environ["SAF3R_DINO_SCHEDULE"] = schedule
+    try:
+        return case(*args)
+    finally:
+        del os.environ["SAF3R_DINO_SCHEDULE"]
 
 
 def _query_attention_case(layout, dtype, topk, with_extra, shared_keys=False, coherent=False):
@@ -211,6 +230,8 @@ def _interpreter_cases():
         cases.append((f"dino_source_dino-{tag}",
                       lambda dtype=dtype, feats=feats: _dino_case(DinoTopK(topk=4), layout, dtype, features=feats),
                       "2x"))
+        cases.append((f"dino_shared_keys_schedule-{tag}", lambda dtype=dtype: _with_schedule(
+            "shared_keys", _dino_case, DinoTopK(topk=4, source="qk"), LAYOUTS["vggt_like"], dtype), "2x"))
         big = TokenLayout(num_frames=2, grid=(10, 12), special_before=1)  # several query tiles per frame
         cases.append((f"dino_several_tiles-{tag}",
                       lambda dtype=dtype: _dino_case(DinoTopK(topk=3, source="qk"), big, dtype, heads=1), "2x"))

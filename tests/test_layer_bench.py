@@ -22,7 +22,10 @@ def test_layer_bench_cpu_smoke(tmp_path):
     rows = json.loads((tmp_path / "layer_bench.json").read_text())["kinds"]
     measured = {row["kind"] for row in rows if row["kind"] != "dense"}
     assert {"stride-s4", "qprobe-s4", "anchor_frame", "own_frame", "broadcast_anchor", "dino-token",
-            "dino-block64"} <= measured
+            "dino-token-shared", "dino-block64"} <= measured
+    shared = [row for row in rows if row["kind"] == "dino-token-shared"]
+    assert all(row["schedule"] == "shared_keys" and 1 <= row["distinct_keys_per_tile_frame"] <= 16 * 4
+               for row in shared)
     # the 2x rule's baseline (fp16 dense SDPA against the same oracle) must itself be at fp16 rounding level
     assert all(row["rel_err"] < 2e-3 for row in rows if row["kind"] == "dense")
     failed = [(row["kind"], row.get("inputs"), row.get("error") or row["err_ratio"]) for row in rows
