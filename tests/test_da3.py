@@ -453,3 +453,25 @@ def test_lean_path_lowers_the_peak_by_the_raw_layer_outputs(tiny):
     raw = len(tiny.backbone.out_layers) * 6 * (1 + vit.num_register_tokens + GRID[0] * GRID[1]) * 2 * vit.embed_dim * 4
     # measured: 1.48 MB lower for 1.55 MB of raw outputs (the heads' own buffers move the peak a little)
     assert upstream - lean >= 0.8 * raw, (upstream, lean, raw)
+
+
+def test_lean_path_runs_the_mlps_in_token_chunks(tiny, tiny_ref, monkeypatch):
+    """Forced to a few tokens per chunk, every block's MLP runs chunked, and the outputs stay those of upstream."""
+    from saf3r_da3 import lean as lean_module
+
+    x, ref = tiny_ref
+    vit = tiny.backbone.pretrained
+    monkeypatch.setattr(lean_module, "MLP_CHUNK_BYTES", 1)  # one token per chunk
+    calls = []
+    first_linear = next(m for m in vit.blocks[0].mlp.modules() if isinstance(m, torch.nn.Linear))
+    hook = first_linear.register_forward_hook(lambda m, args, out: calls.append(args[0].shape[0]))
+    try:
+        with ADAPTER.lean_path(tiny):
+            assert all("forward" in vars(block.mlp) for block in vit.blocks)
+            out = tiny(x)
+    finally:
+        hook.remove()
+    assert calls and set(calls) == {1}, calls[:5]
+    assert all("forward" not in vars(block.mlp) for block in vit.blocks)
+    for key in OUTPUT_KEYS:  # the same rows; a BLAS may pick another kernel for a chunk's shape: the last bits
+        torch.testing.assert_close(out[key], ref[key], rtol=1e-5, atol=1e-5, msg=key)

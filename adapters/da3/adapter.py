@@ -190,8 +190,9 @@ class DA3Adapter(HubAdapter):
         return DA3FramePlan(model, vit, alt_start)
 
     def lean_path(self, model: nn.Module, dtype: torch.dtype | None = None):
-        """:func:`saf3r_da3.lean.lean`: the ViT's layer outputs reach the heads without a second copy (outputs
-        bitwise unchanged). The features stay as produced whatever ``dtype`` says: DA3's heads read them in fp32."""
+        """:func:`saf3r_da3.lean.lean`: the ViT's layer outputs reach the heads without a second copy, and its MLPs
+        run over chunks of tokens (the same math; the chunks can change the last bits). The features stay as
+        produced whatever ``dtype`` says: DA3's heads read them in fp32."""
         from .lean import lean
 
         return lean(_anyview_net(model)[0].backbone)

@@ -1,19 +1,45 @@
-"""A memory-lean inference path for DA3: the ViT hands its layer outputs to the heads without keeping a second copy
-(:func:`lean`; outputs bitwise those of the unpatched model).
-
-Why: upstream ``get_intermediate_layers`` normalizes the ``[B, S, 1+P, 2C]`` outputs of the layers the heads read
-into new tensors, while the camera tokens it returns are views of the raw ones, so both stay alive through the heads
-(DA3-Giant at 500 frames: 4 layers × 6 GB, twice). The lean path takes each raw output in turn, copies its camera
-token, normalizes it and drops it, so the raw outputs are gone before the heads run.
+"""A memory-lean inference path for DA3 (:func:`lean`): the ViT hands its layer outputs to the heads without keeping
+a second copy (upstream keeps raw outputs and features: 4 × 6 GB twice for DA3-Giant at 500 frames), and its MLPs,
+where DA3's peak is, run a bounded number of tokens at a time. Why and what was measured: docs/design.md "DA3's
+lean path".
 """
 from __future__ import annotations
 
-from typing import Any, Iterable
+from typing import Any, Callable, Iterable
 
 import torch
 from torch import nn
 
 from saf3r_adapters.kit.lean_path import LeanPathHandle
+
+
+MLP_CHUNK_BYTES = 256 << 20
+"""Bytes of one token chunk's widest fp32 MLP activation (DA3-Giant's 8192-wide SwiGLU input projection: 8192
+tokens per chunk); inputs with fewer tokens run in one call."""
+TOKEN_WISE_MLPS = ("Mlp", "SwiGLUFFN", "SwiGLUFFNFused")
+"""DA3's MLP classes: each output row depends on its input row alone, so chunking tokens is exact per row."""
+
+
+def chunked_mlp_forward(mlp: nn.Module) -> Callable[[torch.Tensor], torch.Tensor]:
+    """``forward(x [..., C]) → [..., C_out]``: the module's own forward over chunks of rows of ``x`` (the class's
+    forward, so no upstream math is restated); one call when ``x`` has at most one chunk of rows."""
+    width = max(m.out_features for m in mlp.modules() if isinstance(m, nn.Linear))
+    rows_per_chunk = max(1, MLP_CHUNK_BYTES // (width * 4))
+    forward = type(mlp).forward.__get__(mlp)
+
+    def chunked(x: torch.Tensor) -> torch.Tensor:
+        rows = x.reshape(-1, x.shape[-1])
+        if rows.shape[0] <= rows_per_chunk:
+            return forward(x)
+        first = forward(rows[:rows_per_chunk])
+        out = first.new_empty(rows.shape[0], first.shape[-1])
+        out[:rows_per_chunk] = first
+        del first
+        for start in range(rows_per_chunk, rows.shape[0], rows_per_chunk):
+            out[start:start + rows_per_chunk] = forward(rows[start:start + rows_per_chunk])
+        return out.view(*x.shape[:-1], out.shape[-1])
+
+    return chunked
 
 
 class LeanHandle(LeanPathHandle):
@@ -27,6 +53,13 @@ class LeanHandle(LeanPathHandle):
         self._vit, self.keep_layers = vit, tuple(keep_layers)
         super().__init__(vit, {"get_intermediate_layers": self._get_intermediate_layers},
                          owner_name="backbone.pretrained")
+        try:
+            for block in vit.blocks:
+                if type(block.mlp).__name__ in TOKEN_WISE_MLPS and "forward" not in vars(block.mlp):
+                    self.override(block.mlp, "forward", chunked_mlp_forward(block.mlp))
+        except BaseException:
+            self.remove()
+            raise
 
     def _get_intermediate_layers(self, x: torch.Tensor, n=1, export_feat_layers=(), **kwargs):
         """Upstream ``get_intermediate_layers(x [B, S, 3, H, W], n, export_feat_layers)`` →

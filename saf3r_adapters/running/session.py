@@ -43,7 +43,8 @@ class RunSession:
         parallel: a :class:`~saf3r_adapters.running.parallel.HeadParallel` to run head-parallel over, or None.
         adapter: the model's :class:`Adapter` (None before :meth:`load`).
         model: the model in eval mode (None before :meth:`load`), on its lean path where the adapter has one
-            (:meth:`Adapter.lean_path`, outputs bitwise unchanged: less memory held for the heads) and the run is
+            (:meth:`Adapter.lean_path`: the same math with less memory held; DA3's chunked MLPs can change the last
+            bits) and the run is
             not head-parallel; leaving the ``with`` block takes it off.
     """
 
@@ -74,7 +75,7 @@ class RunSession:
 
             broadcast_module(self.model, self.parallel)
         if self.parallel is None:
-            self._lean = self.adapter.lean_path(self.model)  # dtype None: what it keeps stays bitwise
+            self._lean = self.adapter.lean_path(self.model)  # dtype None: what it keeps stays as produced
         return self
 
     def resolve_profile(self, spec: str) -> Profile:
