@@ -230,8 +230,9 @@ def _interpreter_cases():
         cases.append((f"dino_source_dino-{tag}",
                       lambda dtype=dtype, feats=feats: _dino_case(DinoTopK(topk=4), layout, dtype, features=feats),
                       "2x"))
-        cases.append((f"dino_shared_keys_schedule-{tag}", lambda dtype=dtype: _with_schedule(
-            "shared_keys", _dino_case, DinoTopK(topk=4, source="qk"), LAYOUTS["vggt_like"], dtype), "2x"))
+        if dtype == torch.float32:  # the dispatch reaches the schedule (its kernel cases cover both dtypes)
+            cases.append((f"dino_shared_keys_schedule-{tag}", lambda dtype=dtype: _with_schedule(
+                "shared_keys", _dino_case, DinoTopK(topk=4, source="qk"), LAYOUTS["vggt_like"], dtype), "2x"))
         big = TokenLayout(num_frames=2, grid=(10, 12), special_before=1)  # several query tiles per frame
         cases.append((f"dino_several_tiles-{tag}",
                       lambda dtype=dtype: _dino_case(DinoTopK(topk=3, source="qk"), big, dtype, heads=1), "2x"))
