@@ -6,8 +6,9 @@ compiled or benchmarked per sequence length, and Triton's on-disk cache holds ev
 
 - :func:`query_attention` (token mode): every patch query attends exactly its own per-frame Top-K keys, read
   straight from the ``[B, S·P, S, K]`` int16 index (no union lists, so no memory beyond the index). A program
-  holds a tile of 16 spatially coherent queries; per step it gathers each query's next keys and scores them with
-  one ``tl.dot`` masked to the query's own columns (block diagonal), so neighbouring queries' shared keys hit L1/L2.
+  holds a tile of 16 spatially coherent queries; two schedules (docs/design.md "Token-mode DINO Top-K schedules"):
+  one ``tl.dot`` per step masked to each query's own columns (block diagonal), or the tile's distinct keys of a
+  few frames, found by sorting, masked to ownership (shared keys).
 - :func:`tile_attention` (block mode): attention of query tiles over a key list shared by the tile (CSR): every
   query of a tile attends the union of the block's key lists.
 - :func:`per_frame_topk`: for every query row and every frame, the ``topk`` most similar key rows of that frame,
@@ -75,6 +76,16 @@ def _attend_extra(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, 
 
 
 @triton.jit
+def _start_rows(Q, q_base, rows, row_ok, stride_qn, offs_d, BM: tl.constexpr, D: tl.constexpr):
+    """The tile's query rows (zeros where padding) and an empty online-softmax state for them."""
+    q = tl.load(Q + q_base + rows[:, None] * stride_qn + offs_d[None, :], mask=row_ok[:, None], other=0.0)
+    m_i = tl.full([BM], float("-inf"), tl.float32)
+    l_i = tl.zeros([BM], tl.float32)
+    acc = tl.zeros([BM, D], tl.float32)
+    return q, m_i, l_i, acc
+
+
+@triton.jit
 def _store_rows(O, acc, l_i, b, h, rows, row_ok, stride_ob, stride_oh, stride_on, offs_d):
     """Normalize and write the valid rows (a row that attended nothing is written as zeros)."""
     l_i = tl.where(l_i == 0.0, 1.0, l_i)
@@ -105,13 +116,9 @@ def _tile_attention_kernel(
     rows = tl.load(TileRows + tile * BM + offs_m)
     row_ok = rows >= 0
     rows = tl.where(row_ok, rows, 0).to(tl.int64)
+    q, m_i, l_i, acc = _start_rows(Q, b * stride_qb + h * stride_qh, rows, row_ok, stride_qn, offs_d, BM, D)
     k_base = b * stride_kb + h * stride_kh
     v_base = b * stride_vb + h * stride_vh
-    q = tl.load(Q + b * stride_qb + h * stride_qh + rows[:, None] * stride_qn + offs_d[None, :],
-                mask=row_ok[:, None], other=0.0)
-    m_i = tl.full([BM], float("-inf"), tl.float32)
-    l_i = tl.zeros([BM], tl.float32)
-    acc = tl.zeros([BM, D], tl.float32)
 
     entry = b * num_tiles + tile
     start = tl.load(ListStart + entry)
@@ -181,35 +188,36 @@ def _own_keys_step(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn,
                          own & ok[None, :], offs_d, qk_scale, DOT_PRECISION)
 
 
+_NO_KEY = tl.constexpr(2147483647)
+"""Key id of an empty candidate slot: sorts after every real id (S·P < 2**31)."""
+
+
 @triton.jit
 def _shared_keys_step(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, Index, b, stride_ib,
                       stride_iq, patch, row_ok, f0, num_frames, P, topk, frame_len, frame_skip, offs_d, qk_scale,
-                      KP: tl.constexpr, FRAMES: tl.constexpr, BN: tl.constexpr, DOT_PRECISION: tl.constexpr):
+                      BM: tl.constexpr, KP: tl.constexpr, FRAMES: tl.constexpr, BN: tl.constexpr,
+                      DOT_PRECISION: tl.constexpr):
     """Deduplicated step over frames ``f0 .. f0 + FRAMES``: the tile's candidate keys (every query's own Top-K in
     those frames) are sorted, duplicates dropped and the distinct ones packed first, then attended ``BN`` at a
     time, each query masked to its own keys. Neighbouring queries share most keys, so far fewer than
     ``BM·FRAMES·K`` keys are loaded and scored; every query still attends exactly its own keys, once each."""
-    BM: tl.constexpr = q.shape[0]
-    W: tl.constexpr = FRAMES * KP
-    C: tl.constexpr = BM * W
-    NONE: tl.constexpr = 2147483647  # sorts after every key id (S·P < 2**31)
-    offs_w = tl.arange(0, W)
+    offs_w = tl.arange(0, FRAMES * KP)
     frame = f0 + offs_w // KP
     slot = offs_w % KP
     ok = row_ok[:, None] & ((slot < topk) & (frame < num_frames))[None, :]
     local = tl.load(Index + b * stride_ib + patch[:, None] * stride_iq + (frame * topk + slot)[None, :], mask=ok,
                     other=0).to(tl.int32)
-    ids = tl.where(ok, frame[None, :].to(tl.int32) * P + local, NONE)  # [BM, W] key ids frame·P + patch
-    ordered = tl.sort(tl.reshape(ids, [C]))
-    pos = tl.arange(0, C)
+    ids = tl.where(ok, frame[None, :].to(tl.int32) * P + local, _NO_KEY)  # [BM, W] key ids frame·P + patch
+    ordered = tl.sort(tl.reshape(ids, [BM * FRAMES * KP]))
+    pos = tl.arange(0, BM * FRAMES * KP)
     first = (pos == 0) | (ordered != tl.gather(ordered, tl.maximum(pos - 1, 0), 0))
-    distinct = tl.sort(tl.where(first, ordered, NONE))  # the distinct ids first, ascending
-    num_distinct = tl.sum((distinct != NONE).to(tl.int32), 0)
-    chunks = tl.reshape(distinct, [C // BN, BN])
-    chunk_row = tl.arange(0, C // BN)
+    distinct = tl.sort(tl.where(first, ordered, _NO_KEY))  # the distinct ids first, ascending
+    num_distinct = tl.sum((distinct != _NO_KEY).to(tl.int32), 0)
+    chunks = tl.reshape(distinct, [BM * FRAMES * KP // BN, BN])
+    chunk_row = tl.arange(0, BM * FRAMES * KP // BN)
     for c in range(0, tl.cdiv(num_distinct, BN)):
         key = tl.sum(tl.where(chunk_row[:, None] == c, chunks, 0), 0)  # [BN] row c of the packed ids
-        key_ok = key != NONE
+        key_ok = key != _NO_KEY
         key = tl.where(key_ok, key, 0)
         own = tl.max((ids[:, :, None] == key[None, None, :]).to(tl.int32), 1) > 0  # [BM, BN] query owns key
         kpos = (key // P).to(tl.int64) * frame_len + frame_skip + (key % P)
@@ -237,19 +245,15 @@ def _query_attention_kernel(
     row_ok = patch >= 0
     patch = tl.where(row_ok, patch, 0).to(tl.int64)
     rows = (patch // P) * frame_len + frame_skip + patch % P
+    q, m_i, l_i, acc = _start_rows(Q, b * stride_qb + h * stride_qh, rows, row_ok, stride_qn, offs_d, BM, D)
     k_base = b * stride_kb + h * stride_kh
     v_base = b * stride_vb + h * stride_vh
-    q = tl.load(Q + b * stride_qb + h * stride_qh + rows[:, None] * stride_qn + offs_d[None, :],
-                mask=row_ok[:, None], other=0.0)
-    m_i = tl.full([BM], float("-inf"), tl.float32)
-    l_i = tl.zeros([BM], tl.float32)
-    acc = tl.zeros([BM, D], tl.float32)
 
     if SHARED:
         for f0 in range(0, num_frames, FRAMES):
             acc, m_i, l_i = _shared_keys_step(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, Index,
                                               b, stride_ib, stride_iq, patch, row_ok, f0, num_frames, P, topk,
-                                              frame_len, frame_skip, offs_d, qk_scale, KP, FRAMES, BN,
+                                              frame_len, frame_skip, offs_d, qk_scale, BM, KP, FRAMES, BN,
                                               DOT_PRECISION)
     else:
         offs_n = tl.arange(0, BN)
