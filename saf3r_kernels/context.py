@@ -8,60 +8,91 @@ import torch
 from .layout import TokenLayout
 
 
+class ParkedTensors(dict):
+    """Tensors of one input by key, each either on its device or parked in pinned host memory between the layers
+    that read it; :meth:`fetch` brings a parked one back (copy ordered on the current stream).
+
+    The tensors are read-only: the host copy made at the first :meth:`park` serves every later one, which then only
+    drops the device tensor.
+    """
+
+    def __init__(self):
+        super().__init__()
+        self._parked: dict[Hashable, torch.device] = {}
+        self._host: dict[Hashable, torch.Tensor] = {}
+
+    def fetch(self, key: Hashable, build: Callable[[], object]):
+        if key not in self:
+            self[key] = build()
+        elif key in self._parked:
+            self[key] = self.restore(self[key], self._parked.pop(key))
+        return self[key]
+
+    def park(self) -> None:
+        """Move every device tensor to pinned host memory (copies ordered on the current stream, so the device
+        memory is reused only after they finished)."""
+        for key, value in list(self.items()):
+            if key not in self._parked and isinstance(value, torch.Tensor) and self.parks(value):
+                host = self._host.get(key)
+                if host is None:
+                    host = self._host[key] = self.host_buffer(value)
+                    host.copy_(value, non_blocking=True)
+                self._parked[key] = value.device
+                self[key] = host
+
+    @staticmethod
+    def parks(value: torch.Tensor) -> bool:
+        """Whether :meth:`park` moves ``value``: every non-empty CUDA tensor."""
+        return value.device.type == "cuda" and value.numel() > 0
+
+    @staticmethod
+    def host_buffer(value: torch.Tensor) -> torch.Tensor:
+        return torch.empty(value.shape, dtype=value.dtype, pin_memory=True)
+
+    @staticmethod
+    def restore(host: torch.Tensor, device: torch.device) -> torch.Tensor:
+        return host.to(device, non_blocking=True)
+
+    def clear(self) -> None:
+        super().clear()
+        self._parked.clear()
+        self._host.clear()
+
+
 class KernelContext:
     """What kernels need beyond q, k, v: the token layout, and indices computed once per input.
 
     ``dino_features``: ``[B, S, P, C]`` patch features from the adapter's DINO tap, in global-block frame order,
     or None when the model's DINO tap did not fire (then ``dino_topk`` heads with ``source="dino"`` fail loudly).
     Per-input index tensors (DINO Top-K) are cached here (:meth:`cached`), and so are the layout's key sets
-    (:meth:`keys`), so that nothing of one input stays on the device after its forward. Between the layers that
-    read the indices the patch parks the large ones in pinned host memory (:meth:`park`; the next :meth:`cached`
-    brings them back), so they do not add to the peak of the frame blocks in between; it drops them
-    (:meth:`release`) after the last such layer, and everything (:meth:`close`) after the last global layer.
+    (:meth:`keys`), so that nothing of one input stays on the device after its forward. After every global layer
+    but the last the patch parks both in pinned host memory (:meth:`park`; the next access brings a tensor back),
+    so none of them adds to the peak of what runs between global layers (frame blocks, MLPs); it drops the indices
+    (:meth:`release`) after the last layer that reads them, and everything (:meth:`close`) after the last global
+    layer.
     """
-
-    PARK_MIN_BYTES = 64 << 20
-    """Tensors smaller than this stay on the device: parking them would cost more time than the memory is worth."""
 
     def __init__(self, layout: TokenLayout, dino_features: torch.Tensor | None = None):
         self.layout = layout
         self.dino_features = dino_features
-        self._cache: dict[Hashable, object] = {}
-        self._parked: dict[Hashable, torch.device] = {}
-        self._host: dict[Hashable, torch.Tensor] = {}
-        self._keys: dict[Hashable, torch.Tensor] = {}
+        self._cache = ParkedTensors()
+        self._keys = ParkedTensors()
 
     def keys(self, key: Hashable, build: Callable[[], torch.Tensor]) -> torch.Tensor:
         """A tensor that depends on the layout only (static key sets, special-token positions, query tiles), built
-        on first use and kept for this input's layers (O(N) entries; :meth:`park` and :meth:`release` leave it).
+        on first use and kept for this input's layers (O(N) entries; :meth:`release` leaves it).
         Why not a module-level cache: it would keep every layout's tensors on the device after its forward, into the
         model's heads (a peak above dense) and across frame counts."""
-        if key not in self._keys:
-            self._keys[key] = build()
-        return self._keys[key]
+        return self._keys.fetch(key, build)
 
     def cached(self, key: Hashable, build: Callable[[], object]):
-        if key not in self._cache:
-            self._cache[key] = build()
-        elif key in self._parked:
-            device = self._parked.pop(key)
-            self._cache[key] = self._cache[key].to(device, non_blocking=True)
-        return self._cache[key]
+        """A per-input index (e.g. the DINO Top-K index), built on first use."""
+        return self._cache.fetch(key, build)
 
     def park(self) -> None:
-        """Move the cached device tensors of at least :attr:`PARK_MIN_BYTES` to pinned host memory (copies
-        ordered on the current stream, so the device memory is reused only after they finished). The cached
-        tensors are read-only: the host copy made at the first park serves every later one, which then only drops
-        the device tensor."""
-        for key, value in self._cache.items():
-            if (key not in self._parked and isinstance(value, torch.Tensor) and value.device.type == "cuda"
-                    and value.numel() * value.element_size() >= self.PARK_MIN_BYTES):
-                host = self._host.get(key)
-                if host is None:
-                    host = self._host[key] = torch.empty(value.shape, dtype=value.dtype, pin_memory=True)
-                    host.copy_(value, non_blocking=True)
-                self._parked[key] = value.device
-                self._cache[key] = host
+        """Move the cached indices and key sets on the device to pinned host memory until their next use."""
+        self._cache.park()
+        self._keys.park()
 
     def has(self, key: Hashable) -> bool:
         return key in self._cache
@@ -69,8 +100,6 @@ class KernelContext:
     def release(self) -> None:
         """Drop the cached indices (their memory goes back to the allocator once no kernel holds them)."""
         self._cache.clear()
-        self._parked.clear()
-        self._host.clear()
 
     def close(self) -> None:
         """Drop everything this input's layers shared: indices, key sets and DINO features. The patch calls it

@@ -3,6 +3,7 @@ import pytest
 import torch
 import torch.nn.functional as F
 
+from saf3r_kernels.context import ParkedTensors
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, HeadGroup, KernelContext, LayerPlan,
                            OwnFrame, QProbeTopK, Skip, Stride, TokenLayout, run_layer)
 
@@ -139,3 +140,37 @@ def test_layout_key_sets_live_in_the_input_context():
     ctx.park()
     ctx.release()
     assert ctx._keys.keys() == built.keys()
+
+
+class _ParkingOnCpu(ParkedTensors):
+    """ParkedTensors that treat a float64 CPU tensor as a device tensor and park it as float32, to see the moves."""
+    parks = staticmethod(lambda value: value.dtype == torch.float64)
+    host_buffer = staticmethod(lambda value: torch.empty(value.shape, dtype=torch.float32))
+    restore = staticmethod(lambda host, device: host.double())
+
+
+def test_parked_tensors_move_out_once_and_come_back_on_use():
+    store = _ParkingOnCpu()
+    built = []
+    index = store.fetch("index", lambda: built.append(1) or torch.arange(6, dtype=torch.float64))
+    store.park()
+    host = store["index"]
+    assert host.dtype == torch.float32 and torch.equal(host, index.float())  # parked: the host copy
+    back = store.fetch("index", lambda: built.append(1))
+    assert back.dtype == torch.float64 and torch.equal(back, index) and built == [1]  # back on use, not rebuilt
+    store.park()
+    assert store["index"] is host  # the first host copy serves every later park
+    store.clear()
+    assert not store and not store._parked and not store._host
+
+
+def test_the_context_parks_indices_and_key_sets_and_release_keeps_the_key_sets():
+    ctx = KernelContext(LAYOUT)
+    ctx._cache, ctx._keys = _ParkingOnCpu(), _ParkingOnCpu()
+    ctx.cached("index", lambda: torch.zeros(3, dtype=torch.float64))
+    ctx.keys("tiles", lambda: torch.ones(4, dtype=torch.float64))
+    ctx.park()
+    assert ctx._cache["index"].dtype == ctx._keys["tiles"].dtype == torch.float32
+    assert ctx.keys("tiles", lambda: None).dtype == torch.float64
+    ctx.release()
+    assert not ctx._cache and "tiles" in ctx._keys

@@ -116,3 +116,22 @@ def test_nothing_of_saf3r_stays_alive_after_the_last_global_layer(toy_registry, 
     assert len(set(map(id, contexts))) == 1
     assert held == [({}, None, {})]
     assert contexts[0].layout is not None  # the layout stays: the patch reads it after the forward
+
+
+def test_saf3r_state_is_parked_after_every_global_layer_but_the_last(toy_registry, toy_model, monkeypatch):
+    """Between global layers (frame blocks, MLPs: where a model can peak) nothing of saf3r's stays on the device,
+    index or not: the context is parked after each global layer and closed after the last."""
+    import torch
+
+    from saf3r_kernels import KernelContext, Stride
+
+    from saf3r_adapters.core.profile import Profile
+
+    calls = []
+    monkeypatch.setattr(KernelContext, "park", lambda self: calls.append("park"))
+    real_close = KernelContext.close
+    monkeypatch.setattr(KernelContext, "close", lambda self: calls.append("close") or real_close(self))
+    handle = saf3r.patch(toy_model, saf3r.uniform_profile(toy_model, "stride", stride=2))
+    with handle:
+        toy_model(torch.randn(1, 3, 3, 8, 12))
+    assert calls == ["park"] * (len(handle.sites) - 1) + ["close"]

@@ -134,8 +134,10 @@ class PatchHandle(InstanceOverrides):
             if heads.stop in (None, plan.num_heads):  # the layer's last head chunk has run
                 if last_layer:
                     context.close()
-                elif reads_index:
-                    context.release() if last_index_layer else context.park()
+                else:  # nothing of saf3r's on the device until the next global layer
+                    if last_index_layer:
+                        context.release()
+                    context.park()
             return out
 
         # The layers that read the per-input index hold more than the dense layer would: they prepare and attend
