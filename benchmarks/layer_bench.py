@@ -276,6 +276,10 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
         row["error"] = f"out of memory: {str(exc).splitlines()[0]}"
         bench.record("kinds", row)
         return
+    except Exception as exc:  # e.g. a kernel that does not compile on this card: recorded, the run goes on
+        row["error"] = f"{type(exc).__name__}: {(str(exc).splitlines() or [''])[0][:300]}"
+        bench.record("kinds", row)
+        return
     flops = spec.flops(layout, HEAD_DIM) * heads
     ideal = flops / (dense["tflops"] * 1e12)
     row.update({"time_s": t, "time_per_head_s": t / heads, "kept_flops": flops, "tflops": flops / t / 1e12,
