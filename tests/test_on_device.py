@@ -1,0 +1,34 @@
+"""``benchmarks/on_device.sh``: every step runs (a failing or timed-out one does not stop the rest), steps past the
+total time are skipped, and all that the steps wrote comes back as one tarball."""
+import os
+import subprocess
+import tarfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _run(tmp_path, steps, **env):
+    out, scratch = tmp_path / "out", tmp_path / "scratch"
+    env = {**os.environ, "ON_DEVICE_SCRATCH": str(scratch), "ON_DEVICE_INSTALL": "0", **env}
+    proc = subprocess.run(["bash", str(ROOT / "benchmarks" / "on_device.sh"), str(out), *steps], cwd=ROOT, env=env,
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["results.tgz"]
+    with tarfile.open(out / "results.tgz") as tar:
+        names = {Path(n).as_posix().lstrip("./") for n in tar.getnames()}
+    statuses = [line.removeprefix("on_device: exit status ") for line in proc.stdout.splitlines()
+                if line.startswith("on_device: exit status")]
+    return statuses, names
+
+
+def test_steps_run_in_order_and_come_back_in_one_tarball(tmp_path):
+    statuses, names = _run(tmp_path, ['echo one > $R/a.json', 'exit 3', 'sleep 10',
+                                      'mkdir -p $R/sub && echo two > $R/sub/b.json'], ON_DEVICE_STEP_S="2")
+    assert statuses == ["0", "3", "124", "0"]
+    assert {"a.json", "sub/b.json", "on_device.log", "card_and_commit.txt"} <= names
+
+
+def test_steps_past_the_total_time_are_skipped_and_the_tarball_is_still_made(tmp_path):
+    statuses, names = _run(tmp_path, ['echo never > $R/c.json'], ON_DEVICE_TOTAL_S="5")  # 5 s are kept for packing
+    assert statuses == ["skipped (no time left)"] and "c.json" not in names and "on_device.log" in names
