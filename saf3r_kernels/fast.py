@@ -210,7 +210,7 @@ def dino_local_index(spec: DinoTopK, q, k, ctx: KernelContext) -> torch.Tensor:
         return indices.per_frame_topk(rows[:, patch], keys[:, patch].unflatten(1, (s, p)), spec.topk,
                                       dtype=dtype).flatten(2)
 
-    rows = ctx.cached(("fast_dino_index", spec.source, spec.topk), build)
+    rows = ctx.cached(("fast_dino_index", *spec.index_key), build)
     return triton_dino.index_view(rows, s, min(spec.topk, p))  # only reached with Triton (dino_topk's fast path)
 
 
@@ -231,7 +231,7 @@ def dino_lists(spec: DinoTopK, q, k, ctx: KernelContext):
         tile_rows = torch.where(tiles >= 0, patch_pos[tiles.clamp(min=0)], -1).to(torch.int32).contiguous()
         return tile_rows, start[:, tile_list].contiguous(), stop[:, tile_list].contiguous(), keys
 
-    return ctx.cached(("fast_dino_lists", spec.source, spec.topk, spec.block), build)
+    return ctx.cached(("fast_dino_lists", *spec.index_key, spec.block), build)
 
 
 TOKEN_SCHEDULES = ("block_diagonal", "shared_keys")

@@ -89,7 +89,7 @@ def dino_index(spec: DinoTopK, q, k, ctx: KernelContext) -> torch.Tensor:
         qk = torch.stack([x[:, 0, patch].reshape(b, lay.num_frames, lay.num_patches, d) for x in (q, k)])
         return indices.dino_topk_keys(spec, qk, lay, normalize=False)
 
-    return ctx.cached(("dino_index", spec.source, spec.topk), build)
+    return ctx.cached(("dino_index", *spec.index_key), build)
 
 
 def block_members(key_index: torch.Tensor, layout, block: int) -> tuple[torch.Tensor, torch.Tensor]:

@@ -39,6 +39,12 @@ class KernelSpec:
         """The kernel reads ``ctx.dino_features``, so the patch must install the adapter's DINO tap."""
         return False
 
+    @property
+    def index_key(self) -> tuple | None:
+        """Which per-input index the head reads (None for kinds that read none): heads with equal keys share one
+        index per input, at inference and when the profiler scores them."""
+        return None
+
     def flops(self, layout: TokenLayout, head_dim: int) -> float:
         """Multiply-adds (×2) of QKᵀ and PV for one head and one batch element on ``layout``; dense attention
         costs ``4·N²·D``."""
@@ -247,6 +253,12 @@ class DinoTopK(KernelSpec):
     @property
     def needs_dino_features(self) -> bool:
         return self.source == "dino"
+
+    @property
+    def index_key(self) -> tuple[str, int]:
+        """``(source, topk)``: every ``dino_topk`` head with the same source and Top-K reads one index (``"qk"``:
+        built from the first such head's q·k of the input)."""
+        return self.source, self.topk
 
     def keys_per_patch_query(self, layout: TokenLayout) -> int:
         """Keys per patch query; for ``mode="block"`` the worst case (no overlap inside a block)."""

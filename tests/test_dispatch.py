@@ -174,3 +174,16 @@ def test_the_context_parks_indices_and_key_sets_and_release_keeps_the_key_sets()
     assert ctx.keys("tiles", lambda: None).dtype == torch.float64
     ctx.release()
     assert not ctx._cache and "tiles" in ctx._keys
+
+
+@pytest.mark.parametrize("spec", [Dense(), Stride(4), QProbeTopK(topk=8), AnchorFrame(), OwnFrame(), BroadcastAnchor(),
+                                  DinoTopK(topk=4), DinoTopK(topk=4, source="qk", mode="block", block=8)],
+                         ids=lambda spec: spec.label)
+def test_a_head_reads_an_index_exactly_when_its_kind_needs_one(spec):
+    assert (spec.index_key is not None) == spec.needs_dino_index
+
+
+def test_dino_heads_share_an_index_by_source_and_topk_only():
+    assert DinoTopK(topk=4, mode="block", block=8).index_key == DinoTopK(topk=4, special_stride=3).index_key
+    keys = {DinoTopK(topk=4).index_key, DinoTopK(topk=4, source="qk").index_key, DinoTopK(topk=8, source="qk").index_key}
+    assert len(keys) == 3

@@ -133,7 +133,7 @@ class LatencyTable:
 
     def build_heads(self, spec: KernelSpec) -> float:
         """Per-input build cost of ``spec`` (its DINO index and lists), in dense-head times; 0 for other kinds."""
-        return self.entry(spec).build_heads if isinstance(spec, DinoTopK) else 0.0
+        return self.entry(spec).build_heads if spec.index_key is not None else 0.0
 
     # ---- files ----------------------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:

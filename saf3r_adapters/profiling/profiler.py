@@ -238,14 +238,10 @@ class HeadSearch:
         """The cost the budget is in: :meth:`flop_cost` or :meth:`time_cost`."""
         return self.time_cost(spec) if self.budget_kind == "time" else self.flop_cost(spec)
 
-    def index_group(self, spec: KernelSpec) -> tuple[str, int] | None:
-        """``(source, topk)`` of the per-input DINO index a candidate shares with others, else None."""
-        return (spec.source, spec.topk) if isinstance(spec, DinoTopK) else None
-
     def available(self, layer: int, c: int) -> slice:
         """Heads of ``layer`` where candidate ``c`` can be scored as it runs: all, except for q·k DINO candidates
         (only from the index owner on: the owner layer's heads from the owner head, the later layers' all)."""
-        group = self.index_group(self.candidates[c])
+        group = self.candidates[c].index_key
         if group is None or group[0] != "qk":
             return slice(0, self.num_heads)
         owner_layer, owner_head = self.qk_index_owner
@@ -346,7 +342,7 @@ class HeadSearch:
         costs = self.time_costs if self.budget_kind == "time" else self.flop_costs
         groups = {}
         for c, spec in enumerate(self.candidates):
-            group = self.index_group(spec)
+            group = spec.index_key
             if group is not None:
                 groups.setdefault(group, []).append(c)
         qk_groups = [g for g in groups if g[0] == "qk"]
@@ -522,7 +518,7 @@ class Selection:
         """Per-input index builds (once per DINO index group the choice uses), dense-head times."""
         builds = {}
         for c in self.chosen():
-            group = search.index_group(search.candidates[c])
+            group = search.candidates[c].index_key
             if group is not None:
                 builds.setdefault(group, search.build_costs[c])
         return sum(builds.values())
