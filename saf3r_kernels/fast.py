@@ -235,8 +235,8 @@ def dino_lists(spec: DinoTopK, q, k, ctx: KernelContext):
 
 
 TOKEN_SCHEDULES = ("block_diagonal", "shared_keys")
-"""The token-mode kernel's two schedules (:func:`triton_dino.query_attention`); the same attention, bit for bit
-up to summation order."""
+"""The token-mode kernel's two schedules (:func:`triton_dino.query_attention`): the same attention, equal up to
+the order of summation."""
 
 
 def token_schedule() -> str:

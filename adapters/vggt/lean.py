@@ -58,7 +58,6 @@ class LeanHandle(LeanPathHandle):
                  guard_track_head: bool):
         self.model, self.keep_layers, self.dtype = model, keep_layers, dtype
         agg = model.aggregator
-        self._aggregator = agg
         self._keep = frozenset(keep_layers)
         agg_class = type(agg)
         super().__init__(agg, {
@@ -96,7 +95,7 @@ class LeanHandle(LeanPathHandle):
     def describe(self, frame_counts: Iterable[int], image_hw: tuple[int, int]) -> dict[str, Any]:
         """What a benchmark records of this lean path: ``keep_layers``, the aggregator ``depth``, the storage
         ``dtype`` and, per frame count, the fp32 bytes of one layer output (:func:`layer_output_bytes`)."""
-        return {"keep_layers": list(self.keep_layers), "depth": self._aggregator.depth,
+        return {"keep_layers": list(self.keep_layers), "depth": self._owner.depth,
                 "dtype": "as produced" if self.dtype is None else str(self.dtype),
                 "layer_output_bytes_fp32": {str(s): layer_output_bytes(self.model, s, image_hw, 4)
                                             for s in frame_counts}}

@@ -53,13 +53,13 @@ class PatchHandle(InstanceOverrides):
         self.last_layout: TokenLayout | None = None
         self.last_anchor: torch.Tensor | None = None
         self._context: KernelContext | None = None
-        super().__init__()
+        super().__init__(_PATCHED, model)
         try:
             self._install(attend_factory)
         except BaseException:
-            self._undo()  # a failure part-way must not leave some sites patched
+            self.undo_overrides()  # a failure part-way must not leave some sites patched
             raise
-        _PATCHED[model] = self
+        self.claim()
 
     def _install(self, attend_factory: AttendFactory | None) -> None:
         # The per-input index (DINO Top-K) lives from the first layer that builds it to the last one that reads it;
@@ -146,25 +146,10 @@ class PatchHandle(InstanceOverrides):
         return attend
 
     # ---- removal ----------------------------------------------------------------------------------------------
-    @property
-    def active(self) -> bool:
-        return _PATCHED.get(self.model) is self
-
-    def remove(self) -> None:
-        """Restore the model exactly (original forwards, no hooks). Calling it twice is harmless."""
-        if self.active:
-            del _PATCHED[self.model]
-        self._undo()
-
-    def _undo(self):
-        self.undo_overrides()
+    def undo_overrides(self) -> None:
+        """The modules' own forwards back and no hooks (:meth:`remove` calls it); the input's context dropped."""
+        super().undo_overrides()
         self._context = None
-
-    def __enter__(self) -> "PatchHandle":
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.remove()
 
     def __repr__(self):
         state = "active" if self.active else "removed"

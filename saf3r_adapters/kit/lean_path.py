@@ -33,32 +33,15 @@ class LeanPathHandle(InstanceOverrides):
         if replaced:
             raise Saf3rError(f"{what}: {owner_name or type(owner).__name__}.{replaced[0]} is already replaced on "
                              "this instance (another patch?)")
-        super().__init__()
-        self._owner = owner
+        super().__init__(_LEAN, owner)
         self.last_kept_bytes: int | None = None
         self.last_kept_dtype: torch.dtype | None = None
         for name, fn in overrides.items():
             self.override(owner, name, fn)
-        _LEAN[owner] = self
+        self.claim()
 
     def note_kept(self, tensors: Iterable[torch.Tensor]) -> None:
         """Record what the latest forward kept (``last_kept_bytes`` / ``last_kept_dtype``)."""
         kept = list(tensors)
         self.last_kept_bytes = sum(x.numel() * x.element_size() for x in kept)
         self.last_kept_dtype = kept[-1].dtype if kept else None
-
-    @property
-    def active(self) -> bool:
-        return _LEAN.get(self._owner) is self
-
-    def remove(self) -> None:
-        """Restore the model exactly (class methods, no hooks). Calling it twice is harmless."""
-        if self.active:
-            del _LEAN[self._owner]
-        self.undo_overrides()
-
-    def __enter__(self) -> "LeanPathHandle":
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.remove()

@@ -42,10 +42,9 @@ class RunSession:
         seed: seed of a random init and of any sampling (:data:`~.inference.DEFAULT_SEED` unless given).
         parallel: a :class:`~saf3r_adapters.running.parallel.HeadParallel` to run head-parallel over, or None.
         adapter: the model's :class:`Adapter` (None before :meth:`load`).
-        model: the model in eval mode (None before :meth:`load`), on its lean path where the adapter has one
-            (:meth:`Adapter.lean_path`: the same math with less memory held; DA3's chunked MLPs can change the last
-            bits) and the run is
-            not head-parallel; leaving the ``with`` block takes it off.
+        model: the model in eval mode (None before :meth:`load`), on its lean path where the adapter has one and
+            the run is not head-parallel (:meth:`Adapter.lean_path`: the same math with less memory held; DA3's
+            chunked MLPs can change the last bits); leaving the ``with`` block takes it off.
     """
 
     def __init__(self, model_name: str, weights: str | None = None, *, device: str | torch.device | None = None,
