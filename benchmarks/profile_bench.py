@@ -36,7 +36,7 @@ from pathlib import Path
 import torch
 
 from saf3r_adapters.profiling.latency import latency_table
-from saf3r_adapters.profiling.profiler import layout_from_dict, profile_model, profile_qkv, scene_call
+from saf3r_adapters.profiling.profiler import layout_from_dict, profile_model, profile_qkv, resolve_budget, scene_call
 from saf3r_kernels import TokenLayout
 
 VGGT_LAYERS, VGGT_HEADS, VGGT_HEAD_DIM, VGGT_SPECIAL, DINO_DIM = 24, 16, 64, 5, 1024
@@ -141,8 +141,9 @@ def main(argv=None) -> int:
     parser.add_argument("--image-hw", type=int, nargs=2, default=[518, 518], help="random images (model mode)")
     parser.add_argument("--resolution", type=int, default=None, help="preprocessing size for --calib")
     parser.add_argument("--sparsity", type=float, default=0.85)
-    parser.add_argument("--budget", default="flops", choices=["flops", "time"],
-                        help="the profiler's budget (time: the card's latency table, measured first if none)")
+    parser.add_argument("--budget", default="auto", choices=["auto", "flops", "time"],
+                        help="the profiler's budget (time: the card's latency table, measured first if none; "
+                             "auto, the default: time on CUDA, flops elsewhere)")
     parser.add_argument("--backend", default="auto", choices=["auto", "fast", "reference"])
     parser.add_argument("--no-time-candidates", dest="time_candidates", action="store_false",
                         help="do not synchronize around each candidate to time it")
@@ -156,6 +157,7 @@ def main(argv=None) -> int:
     if device.type == "cuda" and not torch.cuda.is_available():
         raise SystemExit("profile_bench needs a CUDA GPU (--device cpu with a small --grid / --tiny: a smoke test)")
     cuda = device.type == "cuda"
+    args.budget = resolve_budget(args.budget, device)  # one budget for the warm-up, the search and the record
     args.dtype = torch.bfloat16 if cuda else torch.float32
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -170,6 +172,7 @@ def main(argv=None) -> int:
         "model": args.model or "vggt-shaped", "scenes": search["calibration"]["num_scenes"],
         "frames": args.frames, "tokens": layout_from_dict(search["layout"]).num_tokens,
         "sparsity_target": args.sparsity, "sparsity": search["sparsity"], "baseline": search["baseline"],
+        "budget": search["budget"],
         "num_candidates": len(search["candidates"]), **result,
         "candidate_s": search.get("candidate_seconds"), "cost": search["cost"],
         "peak_memory_gib": torch.cuda.max_memory_allocated() / 2 ** 30 if cuda else None,

@@ -17,7 +17,7 @@ from saf3r_adapters.profiling.calibration import (CalibrationScene, eth3d_scene_
 from saf3r_adapters.cli import main as cli_main
 from saf3r_adapters.evaluation.datasets import uniform_frame_indices
 from saf3r_adapters.profiling.profiler import (TIE_ATOL, TIE_RTOL, HeadSearch, baseline_stride, default_candidates,
-                                     layout_from_dict, profile_qkv, select_head)
+                                     layout_from_dict, profile_qkv, resolve_budget, select_head)
 from saf3r_adapters.profiling.synthetic import planted_scene
 from saf3r_kernels import (AnchorFrame, Dense, DinoTopK, KernelContext, KernelSpec, LayerPlan, QProbeTopK,
                            Stride, TokenLayout, run_layer)
@@ -222,6 +222,18 @@ def test_candidates_over_the_budget_are_dropped_and_recorded():
     assert names[0] == prof.search["baseline"] and "stride-s64-no_anchor" in names and "dense" not in names
     with pytest.raises(Saf3rError, match="kernel specs"):
         profile_qkv([(layout, None, [(q, k, v)])], 1, 3, 16, candidates=["stride"])
+
+
+def test_the_auto_budget_is_time_on_a_gpu_and_flops_elsewhere():
+    assert resolve_budget("auto", "cuda") == resolve_budget("auto", torch.device("cuda", 0)) == "time"
+    assert resolve_budget("auto", "cpu") == "flops"
+    assert resolve_budget("flops", "cuda") == "flops" and resolve_budget("time", "cpu") == "time"
+    with pytest.raises(Saf3rError, match="budget must be one of flops, time, auto"):
+        resolve_budget("seconds", "cpu")
+    layout = TokenLayout(8, (4, 4), special_before=1)
+    q, k, v = random_qkv(layout)
+    prof = profile_qkv([(layout, None, [(q, k, v)])], 1, 3, 16)  # no device: the FLOP budget
+    assert prof.search["budget"] == "flops"
 
 
 def test_a_layer_never_scored_is_an_error():

@@ -45,6 +45,11 @@ rounding of the output alone (unit roundoff u = 2⁻⁸, error uniform in ±u·|
 the sparse output are both rounded, so NMSE differences below ~1e-5 do not show at inference. A best NMSE below it
 is a near-exact head (every kernel that close is exact to bf16)."""
 BUDGETS = ("flops", "time")
+AUTO_BUDGET = "auto"
+"""The entry points' default budget: ``"time"`` on a CUDA device (the card's latency table: shipped, cached, or
+measured once and cached), ``"flops"`` elsewhere (a CPU has no latency that predicts a GPU's). On a GPU the FLOP
+budget admits kernels far slower than the baseline (DINO Top-K in token mode runs at 22-62x its FLOP share), so a
+profile made under it may run slower than the uniform stride it was meant to beat."""
 CHUNK_BYTES = 1 << 30
 """Memory one candidate call may hold (the reference kernels' score blocks, the fast kernels' outputs); sets how many
 heads are scored together."""
@@ -53,6 +58,15 @@ CandidateSource = Sequence[KernelSpec] | Callable[[Stride, TokenLayout, int, Seq
 
 
 # ---- budget and candidates -----------------------------------------------------------------------------------
+def resolve_budget(budget: str, device: torch.device | str) -> str:
+    """``budget`` (one of :data:`BUDGETS` or :data:`AUTO_BUDGET`) as the search uses it, on ``device``."""
+    if budget == AUTO_BUDGET:
+        return "time" if torch.device(device).type == "cuda" else "flops"
+    if budget not in BUDGETS:
+        raise Saf3rError(f"budget must be one of {', '.join((*BUDGETS, AUTO_BUDGET))}, got {budget!r}")
+    return budget
+
+
 def baseline_stride(layout: TokenLayout, head_dim: int, sparsity: float) -> Stride:
     """The uniform-stride baseline: the smallest stride whose FLOP cost on ``layout`` leaves at least ``sparsity``.
 
@@ -559,9 +573,9 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
                 candidates: CandidateSource | None = None, dino_sources: Sequence[str] = ("dino", "qk"),
                 adapter: str = "qkv", model: str = "qkv", description: str = "q/k/v given directly",
                 backend: str = "auto", chunk_bytes: int = CHUNK_BYTES, time_candidates: bool = False,
-                budget: str = "flops", latency: LatencyTable | None = None,
+                budget: str = AUTO_BUDGET, latency: LatencyTable | None = None,
                 qk_index_owner: tuple[int, int] = (0, 0), progress: bool = False,
-                measure_time: bool | None = None) -> Profile:
+                measure_time: bool | None = None, device: torch.device | str | None = None) -> Profile:
     """Profile global attention from Q/K/V given directly.
 
     Args:
@@ -570,10 +584,18 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
         progress: a progress bar (scene × global layer) on stderr.
         measure_time: time the chosen profile and the baseline afterwards (:meth:`HeadSearch.measure`); default:
             with ``budget="time"``.
+        budget: ``"flops"``, ``"time"`` or ``"auto"`` (:data:`AUTO_BUDGET`: time if ``device`` is CUDA).
+        device: where the q/k/v are: picks the ``"auto"`` budget, and the latency table a time budget without
+            ``latency`` uses (measured and cached if there is none). None: the FLOP budget for ``"auto"``.
         The other arguments are those of :class:`HeadSearch`.
     Returns:
         The chosen :class:`Profile` (adapter and model names as given), with its search record.
     """
+    budget = resolve_budget(budget, device if device is not None else "cpu")
+    if budget == "time" and latency is None and device is not None:
+        from saf3r_adapters.profiling.latency import latency_table
+
+        latency = latency_table(device, backend=backend)
     search = HeadSearch(num_layers, num_heads, head_dim, sparsity, candidates, dino_sources,
                         backend=backend, chunk_bytes=chunk_bytes, time_candidates=time_candidates, budget=budget,
                         latency=latency, qk_index_owner=qk_index_owner)
@@ -601,7 +623,7 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
                   candidates: CandidateSource | None = None, adapter: Adapter | str | None = None,
                   progress: bool = True, *, layout: TokenLayout | None = None, backend: str = "auto",
                   autocast_dtype: torch.dtype | None = None, description: str | None = None,
-                  chunk_bytes: int = CHUNK_BYTES, time_candidates: bool = False, budget: str = "flops",
+                  chunk_bytes: int = CHUNK_BYTES, time_candidates: bool = False, budget: str = AUTO_BUDGET,
                   latency: LatencyTable | None = None, qk_index_owner: tuple[int, int] = (0, 0),
                   measure_time: bool | None = None) -> Profile:
     """Profile the global-attention heads of ``model`` on calibration scenes.
@@ -624,7 +646,9 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
         measure_time: time the chosen profile's global attention and the baseline's on the model's device
             afterwards, at the calibration layout (:meth:`HeadSearch.measure`, recorded in
             ``search["cost"]["measured"]``); default: with ``budget="time"``.
-        chunk_bytes, time_candidates, budget, latency, qk_index_owner: see :class:`HeadSearch`. Without
+        budget: ``"flops"``, ``"time"``, or ``"auto"`` (default, :data:`AUTO_BUDGET`: time on a CUDA model,
+            flops elsewhere); the one used is ``profile.search["budget"]``.
+        chunk_bytes, time_candidates, latency, qk_index_owner: see :class:`HeadSearch`. Without
             ``latency`` the device's table is looked up (:func:`saf3r_adapters.profiling.latency.latency_table`): measured
             now if there is none and ``budget="time"``; with ``"flops"`` only used, if found, for the record's
             time estimates.
@@ -643,6 +667,7 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
     num_heads, head_dim = sites[0].num_heads, sites[0].head_dim
     dino_sources = ("dino", "qk") if adapter.dino_tap(model) is not None else ("qk",)
     device = next(model.parameters()).device
+    budget = resolve_budget(budget, device)
     if latency is None:  # the time budget needs a table (measured now if there is none); flops reports one if any
         from saf3r_adapters.profiling.latency import latency_table
 

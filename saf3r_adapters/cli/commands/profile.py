@@ -15,10 +15,11 @@ def add_arguments(parser) -> None:
     parser.add_argument("--calib", nargs="+", required=True, metavar="DIR",
                         help="calibration directories: image folders, ETH3D scenes or an ETH3D root")
     parser.add_argument("--sparsity", type=float, default=0.85, help="target sparsity (default: 0.85)")
-    parser.add_argument("--budget", choices=["flops", "time"], default="flops",
+    parser.add_argument("--budget", choices=["auto", "flops", "time"], default="auto",
                         help="what no head may exceed the uniform-stride baseline in: FLOPs, or run time estimated "
                              "from the device's measured latency table (measured and cached on first use if saf3r "
-                             "ships none for the device) (default: flops)")
+                             "ships none for the device); auto: time on a CUDA device, flops elsewhere "
+                             "(default: auto)")
     parser.add_argument("--latency-table", metavar="FILE", default=None,
                         help="latency table to use instead of the device's (JSON from benchmarks/latency_table.py)")
     parser.add_argument("--frames", type=int, default=128,
@@ -78,6 +79,6 @@ def run(args) -> int:
                       "s)")
     print(f"wrote {path}: {profile.model}, {profile.num_layers} global layers x {profile.num_heads} heads, "
           f"sparsity {search['sparsity']:.3f} (target {search['sparsity_target']}) on "
-          f"{search['layout']['num_frames']} frames, {args.budget} budget: FLOPs {cost['flops']['profile']:.3f} of "
+          f"{search['layout']['num_frames']} frames, {search['budget']} budget: FLOPs {cost['flops']['profile']:.3f} of "
           f"dense (baseline {cost['flops']['baseline']:.3f}){time_cost}; weights: {describe_weights(weights, seed)}")
     return 0
