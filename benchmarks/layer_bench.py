@@ -245,6 +245,7 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
            "heads": heads, **({"tile": triton_dino.QUERY_TILE} if token_mode else {})}
     if token_mode:
         row["schedule"] = TOKEN_SCHEDULE.get(name, fast.TOKEN_SCHEDULES[0])
+        previous_schedule = os.environ.get("SAF3R_DINO_SCHEDULE")
         os.environ["SAF3R_DINO_SCHEDULE"] = row["schedule"]
     try:
         if isinstance(spec, DinoTopK):
@@ -280,6 +281,12 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
         row["error"] = f"{type(exc).__name__}: {(str(exc).splitlines() or [''])[0][:300]}"
         bench.record("kinds", row)
         return
+    finally:  # the schedule is this row's: later rows and the profile section run under the caller's
+        if token_mode:
+            if previous_schedule is None:
+                os.environ.pop("SAF3R_DINO_SCHEDULE", None)
+            else:
+                os.environ["SAF3R_DINO_SCHEDULE"] = previous_schedule
     flops = spec.flops(layout, HEAD_DIM) * heads
     ideal = flops / (dense["tflops"] * 1e12)
     row.update({"time_s": t, "time_per_head_s": t / heads, "kept_flops": flops, "tflops": flops / t / 1e12,

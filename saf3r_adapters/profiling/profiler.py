@@ -417,8 +417,8 @@ class HeadSearch:
         dense = Dense().flops(self.layout, self.head_dim)
         labels = [spec.label for spec in self.candidates]
         costs = self.time_costs if self.budget_kind == "time" else self.flop_costs
-        used_qk = sorted({spec.topk for heads in layers for spec in heads
-                          if isinstance(spec, DinoTopK) and spec.source == "qk"})
+        used_qk = sorted({key[1] for heads in layers for spec in heads
+                          if (key := spec.index_key) is not None and key[0] == "qk"})
         profile.search = {
             "method": f"per-head lowest NMSE among kernels within the {self.budget_kind} budget of the "
                       "uniform-stride baseline",

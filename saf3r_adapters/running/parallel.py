@@ -14,7 +14,7 @@ import torch
 import torch.distributed as dist
 from torch import nn
 
-from saf3r_kernels import DinoTopK, KernelContext, LayerPlan, TokenLayout, run_layer
+from saf3r_kernels import KernelContext, LayerPlan, TokenLayout, run_layer
 
 from saf3r_adapters.core.adapter import Adapter
 from saf3r_adapters.core.errors import Saf3rError
@@ -132,8 +132,9 @@ def qk_index_sources(profile: Profile) -> dict[int, tuple[int, int]]:
     sources: dict[int, tuple[int, int]] = {}
     for layer, specs in enumerate(profile.layers):
         for head, spec in enumerate(specs):
-            if isinstance(spec, DinoTopK) and spec.source == "qk" and spec.topk not in sources:
-                sources[spec.topk] = (layer, head)
+            key = spec.index_key  # ("qk", topk) for a source="qk" head
+            if key is not None and key[0] == "qk":
+                sources.setdefault(key[1], (layer, head))
     return sources
 
 
@@ -430,8 +431,7 @@ class ParallelPatchHandle(PatchHandle):
             if src_layer != layer:
                 continue
             for rank in range(assignment.world):
-                uses = any(isinstance(self.profile.layers[lay][h], DinoTopK) and self.profile.layers[lay][h].source
-                           == "qk" and self.profile.layers[lay][h].topk == topk
+                uses = any(self.profile.layers[lay][h].index_key == ("qk", topk)
                            for lay in range(layer, len(self.profile.layers)) for h in assignment.heads[lay][rank])
                 if uses and src_head not in assignment.heads[layer][rank] and src_head not in extra[rank]:
                     extra[rank].append(src_head)
