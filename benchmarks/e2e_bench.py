@@ -10,6 +10,7 @@ import gc
 import json
 import os
 import platform
+import re
 import sys
 import time
 from contextlib import ExitStack, contextmanager, nullcontext
@@ -29,6 +30,10 @@ TINY_FRAMES = (2, 3)
 
 
 CONFIGS = ("dense", "upstream", "saf3r", "stride")
+SEED_PROFILE = ".upstream/seed-profiles/{model}.json"
+"""The default ``--profile``: the original SAF3R seed profile of each model."""
+PROFILE_LABEL = re.compile(r"[A-Za-z0-9_.-]+")
+"""What a ``--profile LABEL=SPEC`` label may hold (it names the configuration ``saf3r-LABEL``)."""
 INDEX_FUNCTIONS = (("saf3r_kernels.triton_dino", "per_frame_topk_rows"), ("saf3r_kernels.indices", "dino_topk_keys"))
 """The per-input DINO Top-K index builders of the fast and the reference kernels."""
 
@@ -288,15 +293,16 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
         configs.append(Config("dense", on_lean, max_frames=args.dense_max_frames))
     if "upstream" in args.configs and on_lean and args.upstream_max_frames > 0:
         configs.append(Config("upstream", False, max_frames=args.upstream_max_frames))
-    if "saf3r" in args.configs:
-        spec = args.profile.format(model=name)
+    profiles = args.profiles if "saf3r" in args.configs else {}
+    for label, spec in profiles.items():
+        spec = spec.format(model=name)
         try:
             profile = resolve_profile(spec, model, adapter)
-            configs.append(Config("saf3r", on_lean, profile=profile))
-            entry["configs"]["saf3r"] = {"profile": spec, "kernel_counts": dict(profile.counts())}
+            configs.append(Config(label, on_lean, profile=profile))
+            entry["configs"][label] = {"profile": spec, "kernel_counts": dict(profile.counts())}
         except Saf3rError as exc:
-            entry["configs"]["saf3r"] = {"profile": spec, "error": str(exc)}
-            log(f"[{name}] saf3r profile {spec}: {exc}")
+            entry["configs"][label] = {"profile": spec, "error": str(exc)}
+            log(f"[{name}] {label} profile {spec}: {exc}")
     if "stride" in args.configs:
         configs += [Config(f"stride-{target:.2f}", on_lean, sparsity_target=target) for target in args.sparsity]
 
@@ -353,6 +359,26 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
         timer.remove()
         if lean_path is not None:
             lean_path.set(False)
+
+
+def profile_configs(entries: list[str]) -> dict[str, str]:
+    """``{configuration: profile spec}`` of the ``--profile`` entries: ``SPEC`` is the configuration ``saf3r``,
+    ``LABEL=SPEC`` the configuration ``saf3r-LABEL``. An entry is labelled when the text before its first ``=`` has
+    none of ``:``, ``/``, ``,`` (a uniform spec's parameters, a path's or a URL's ``=`` come after one). Raises
+    ValueError on a bad label, an empty spec or a configuration named twice."""
+    configs: dict[str, str] = {}
+    for entry in entries:
+        label, sep, spec = entry.partition("=")
+        if not sep or any(c in label for c in ":/,"):
+            label, spec = "", entry
+        elif not PROFILE_LABEL.fullmatch(label) or not spec:
+            raise ValueError(f"--profile {entry!r}: expected SPEC or LABEL=SPEC with LABEL of letters, digits, "
+                             "'_', '.', '-'")
+        name = f"saf3r-{label}" if label else "saf3r"
+        if name in configs:
+            raise ValueError(f"--profile: two entries are the configuration {name} (give each its own LABEL=)")
+        configs[name] = spec
+    return configs
 
 
 def probe_layout(model, adapter, image_hw, args):
@@ -485,10 +511,12 @@ def parse_args(argv=None):
     parser.add_argument("--frames", nargs="+", type=int, help=f"frame counts (default {FULL_FRAMES}; "
                         f"--quick {QUICK_FRAMES}; --tiny {TINY_FRAMES})")
     parser.add_argument("--configs", nargs="+", default=list(CONFIGS), choices=CONFIGS,
-                        help="which configurations to run (default: all; upstream only for models with a lean path)")
-    parser.add_argument("--profile", default=".upstream/seed-profiles/{model}.json",
-                        help="the saf3r configuration's profile: a path ({model} is replaced by the model name), "
-                             "a built-in name or uniform:KIND,param=value (default: %(default)s)")
+                        help="which configurations to run (default: all; upstream only for models with a lean path; "
+                             "saf3r: one per --profile entry)")
+    parser.add_argument("--profile", nargs="+", default=[SEED_PROFILE], metavar="[LABEL=]SPEC",
+                        help="the saf3r configurations' profiles: SPEC a path ({model} is replaced by the model "
+                             "name), a built-in name or uniform:KIND,param=value; SPEC runs as the configuration "
+                             f"saf3r, LABEL=SPEC as saf3r-LABEL, all in one process (default: {SEED_PROFILE})")
     parser.add_argument("--sparsity", nargs="*", type=float, help="uniform-stride sparsity targets (default "
                         "0.90 0.95; none with --quick)")
     parser.add_argument("--backend", choices=["auto", "fast", "reference"],
@@ -520,6 +548,10 @@ def parse_args(argv=None):
     args = parser.parse_args(argv)
     if args.plot_only is not None:
         return args
+    try:
+        args.profiles = profile_configs(args.profile)
+    except ValueError as exc:
+        parser.error(str(exc))
     if args.out is None:
         parser.error("--out is required")
     args.device = torch.device(args.device)

@@ -1,0 +1,75 @@
+"""``benchmarks/e2e_bench.py --profile`` with several entries: ``SPEC`` / ``LABEL=SPEC`` parsing, and several saf3r
+configurations timed in one process on the tiny models (the whole script on CPU: tests/test_vggt_lean.py)."""
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "benchmarks"))
+import e2e_bench  # noqa: E402
+
+
+def test_one_unlabelled_profile_stays_the_saf3r_configuration():
+    assert e2e_bench.profile_configs(["uniform:dino_topk,source=qk,topk=1"]) == {
+        "saf3r": "uniform:dino_topk,source=qk,topk=1"}
+    assert e2e_bench.parse_args(["--out", "x.json", "--device", "cpu"]).profiles == {
+        "saf3r": ".upstream/seed-profiles/{model}.json"}
+
+
+def test_labelled_profiles_are_saf3r_label_configurations():
+    entries = ["s2=uniform:stride,stride=2", "seed=.upstream/seed-profiles/{model}.json", "v=vggt-stride-0.85",
+               "hf://org/repo/p=1.yaml"]
+    assert e2e_bench.profile_configs(entries) == {
+        "saf3r-s2": "uniform:stride,stride=2", "saf3r-seed": ".upstream/seed-profiles/{model}.json",
+        "saf3r-v": "vggt-stride-0.85", "saf3r": "hf://org/repo/p=1.yaml"}
+
+
+@pytest.mark.parametrize("entries, message", [
+    (["a=uniform:stride,stride=2", "a=dense"], "two entries are the configuration saf3r-a"),
+    (["dense", "vggt-stride-0.85"], "two entries are the configuration saf3r "),
+    (["=dense"], "expected SPEC or LABEL=SPEC"),
+    (["a b=dense"], "expected SPEC or LABEL=SPEC"),
+    (["a="], "expected SPEC or LABEL=SPEC"),
+])
+def test_bad_profile_entries_are_rejected(entries, message):
+    with pytest.raises(ValueError, match=message):
+        e2e_bench.profile_configs(entries)
+
+
+def test_duplicate_label_exits_2_with_one_error_line(tmp_path):
+    cmd = [sys.executable, str(REPO / "benchmarks" / "e2e_bench.py"), "--out", str(tmp_path / "e2e.json"),
+           "--device", "cpu", "--tiny", "--profile", "a=dense", "a=uniform:stride,stride=2"]
+    done = subprocess.run(cmd, capture_output=True, text=True, cwd=REPO, timeout=120)
+    assert done.returncode == 2
+    assert done.stderr.strip().splitlines()[-1].endswith(
+        "error: --profile: two entries are the configuration saf3r-a (give each its own LABEL=)")
+    assert not (tmp_path / "e2e.json").exists()
+
+
+def test_labelled_profiles_run_as_configurations_in_one_process(tmp_path):
+    from saf3r_vggt.adapter import VGGTAdapter
+
+    pytest.importorskip("vggt", reason=f"upstream VGGT is not installed: {VGGTAdapter.install_hint}")
+    out = tmp_path / "e2e.json"
+    cmd = [sys.executable, str(REPO / "benchmarks" / "e2e_bench.py"), "--out", str(out), "--device", "cpu",
+           "--tiny", "--models", "vggt", "--frames", "2", "--configs", "dense", "saf3r",
+           "--profile", "s4=uniform:stride,stride=4", "qp=uniform:qprobe_topk,stride=4", "bad=no-such-profile"]
+    done = subprocess.run(cmd, capture_output=True, text=True, cwd=REPO, timeout=120)
+    assert done.returncode == 0, done.stderr[-3000:]
+    entry = json.loads(out.read_text())["models"]["vggt"]
+    configs = entry["configs"]
+    assert set(configs) == {"saf3r-s4", "saf3r-qp", "saf3r-bad"}
+    assert configs["saf3r-s4"]["profile"] == "uniform:stride,stride=4"
+    assert set(configs["saf3r-s4"]["kernel_counts"]) == {"stride-s4"}
+    assert configs["saf3r-qp"]["profile"] == "uniform:qprobe_topk,stride=4"
+    assert set(configs["saf3r-qp"]["kernel_counts"]) == {"qprobe_topk-s4"}
+    assert "no-such-profile" in configs["saf3r-bad"]["error"] and "kernel_counts" not in configs["saf3r-bad"]
+    assert [r["config"] for r in entry["warmup"]] == ["dense", "saf3r-s4", "saf3r-qp"]
+    runs = {r["config"]: r for r in entry["runs"]}
+    assert set(runs) == {"dense", "saf3r-s4", "saf3r-qp"}
+    for label in ("saf3r-s4", "saf3r-qp"):
+        assert runs[label]["status"] == "ok" and "speedup_vs_dense" in runs[label] and runs[label]["sparsity"] > 0
+    assert out.with_suffix(".png").stat().st_size > 0
