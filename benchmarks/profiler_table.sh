@@ -1,14 +1,20 @@
 #!/usr/bin/env bash
-# One device run for BENCHMARKS.md's profiler section: this card's latency table (for --budget time; shipped under
+# One device run for BENCHMARKS.md's profiler section: this card's latency table (for the time budget; shipped under
 # saf3r_adapters/profiling/latency_tables/), then `saf3r profile`'s search on the random-init VGGT, SCENES scenes of
-# 128 frames at 518x518 (default 10), timed by benchmarks/profile_bench.py. From the repo root on the GPU machine:
-#     bash benchmarks/profiler_table.sh "$OUT" [SCENES] [SECONDS_FOR_THE_PROFILER]
+# 128 frames at 518x518 (default 10), timed by benchmarks/profile_bench.py under its default budget (auto: time on
+# the GPU). The table measured here is the one the search uses (put where saf3r caches tables), unless saf3r ships
+# one for the card. From the repo root on the GPU machine:
+#     bash benchmarks/profiler_table.sh "$OUT" [SCENES] [SECONDS_FOR_THE_PROFILER] [profile_bench.py options...]
 set -uo pipefail
-out=${1:?usage: profiler_table.sh OUT_DIR [SCENES] [SECONDS]}
+out=${1:?usage: profiler_table.sh OUT_DIR [SCENES] [SECONDS] [OPTIONS...]}
 scenes=${2:-10}
 limit=${3:-480}
+shift $(( $# < 3 ? $# : 3 ))
 mkdir -p "$out"
-export PYTHONUNBUFFERED=1 PYTHONPATH=.:.upstream
-timeout 100 python benchmarks/latency_table.py --out "$out/latency-card.json" 2>&1 | tee -a "$out/profiler.log"
+export PYTHONUNBUFFERED=1 PYTHONPATH=.:.upstream SAF3R_CACHE_DIR="$out/cache"
+table=$(python -c "from saf3r_adapters.profiling.latency import cache_dir, device_name, table_file
+print(cache_dir() / table_file(device_name('cuda')))")
+mkdir -p "$SAF3R_CACHE_DIR"
+timeout 100 python benchmarks/latency_table.py --out "$table" 2>&1 | tee -a "$out/profiler.log"
 timeout "$limit" python benchmarks/profile_bench.py --out "$out/vggt" --model vggt --weights random \
-    --scenes "$scenes" --frames 128 2>&1 | grep -v '^ ' | tee -a "$out/profiler.log"
+    --scenes "$scenes" --frames 128 "$@" 2>&1 | grep -v '^ ' | tee -a "$out/profiler.log"
