@@ -108,7 +108,9 @@ def run_model(args, device) -> dict:
         scenes = [adapter.example_inputs(model, args.frames, (height, width)) for _ in range(args.scenes)]
     dense_s = []
     with torch.no_grad(), torch.autocast(device.type, dtype=torch.bfloat16, enabled=device.type == "cuda"):
-        for i, scene in enumerate(scenes):  # kept on the host (10 scenes of 128 frames: 4 GB); moved one at a time
+        # Kept on the host (10 scenes of 128 frames: 4 GB), moved one at a time. The plain forward of the first
+        # --dense-scenes scenes (all the same size; the first one warms up) is what a scene's profiling is read against.
+        for i, scene in enumerate(scenes[:args.dense_scenes]):
             _, args_on, kwargs_on = scene_call(scene, i, device)
             synchronize()
             start = time.perf_counter()
@@ -150,6 +152,8 @@ def main(argv=None) -> int:
     parser.add_argument("--no-measure-time", dest="measure_time", action="store_false",
                         help="do not time the chosen profile's global attention against the baseline's afterwards")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--dense-scenes", type=int, default=2,
+                        help="model mode: time the plain dense forward on this many scenes first (default 2)")
     parser.add_argument("--device", default="cuda", help="cuda, or cpu: a smoke test of this script")
     parser.add_argument("--tiny", action="store_true", help="model mode: the adapter's tiny random model")
     args = parser.parse_args(argv)

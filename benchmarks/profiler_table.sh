@@ -15,6 +15,12 @@ export PYTHONUNBUFFERED=1 PYTHONPATH=.:.upstream SAF3R_CACHE_DIR="$out/cache"
 table=$(python -c "from saf3r_adapters.profiling.latency import cache_dir, device_name, table_file
 print(cache_dir() / table_file(device_name('cuda')))")
 mkdir -p "$SAF3R_CACHE_DIR"
-timeout 100 python benchmarks/latency_table.py --out "$table" 2>&1 | tee -a "$out/profiler.log"
+shipped=$(python -c "from saf3r_adapters.profiling.latency import SHIPPED_DIR, device_name, table_file
+p = SHIPPED_DIR / table_file(device_name('cuda')); print(p if p.is_file() else '')")
+if [ -n "$shipped" ]; then  # the search uses the shipped table whatever is measured: do not spend the time
+    echo "profiler_table: saf3r ships $shipped for this card; not measuring one" | tee -a "$out/profiler.log"
+else
+    timeout 100 python benchmarks/latency_table.py --out "$table" 2>&1 | tee -a "$out/profiler.log"
+fi
 timeout "$limit" python benchmarks/profile_bench.py --out "$out/vggt" --model vggt --weights random \
     --scenes "$scenes" --frames 128 "$@" 2>&1 | grep -v '^ ' | tee -a "$out/profiler.log"

@@ -39,4 +39,4 @@ def test_profile_bench_model_cpu_smoke(tmp_path):
     pytest.importorskip("vggt", reason="the model mode runs the tiny VGGT")
     report = run_bench(tmp_path, "--model", "vggt", "--tiny", "--image-hw", "56", "84")
     check(report, "model")
-    assert len(report["dense_forward_s"]) == 2
+    assert len(report["dense_forward_s"]) == 2  # --dense-scenes 2, the default
