@@ -4,6 +4,7 @@
 # warmed up at its own S), the three saf3r configurations timed in it. From the repo root on the GPU machine:
 #     bash benchmarks/profile_check.sh OUT_DIR PROFILE [MODEL] [S...]      # default vggt, S = 300 500
 # Writes e2e_profiles_<S>.json (+ .png) and profile_check.log into OUT_DIR. PYTORCH_CUDA_ALLOC_CONF is left unset.
+# $PROFILE_CHECK_OPTIONS goes to e2e_bench.py as more options (the CPU test: "--tiny --device cpu").
 set -uo pipefail
 out=${1:?usage: profile_check.sh OUT_DIR PROFILE [MODEL] [S...]}
 profile=${2:?usage: profile_check.sh OUT_DIR PROFILE [MODEL] [S...]}
@@ -25,6 +26,7 @@ echo "profile_check: $profile, baseline $baseline" | tee -a "$out/profile_check.
 for s in ${sizes[@]}; do
     python benchmarks/e2e_bench.py --out "$out/e2e_profiles_$s.json" --models "$model" --frames "$s" \
         --warmup-frames "$s" --configs saf3r --upstream-path .upstream --run-timeout 200 --budget 280 \
+        ${PROFILE_CHECK_OPTIONS:-} \
         --profile "made=$profile" "original=.upstream/seed-profiles/$model.json" "baseline=$baseline" \
         2>&1 | tee -a "$out/profile_check.log"
 done

@@ -40,3 +40,21 @@ def test_profile_bench_model_cpu_smoke(tmp_path):
     report = run_bench(tmp_path, "--model", "vggt", "--tiny", "--image-hw", "56", "84")
     check(report, "model")
     assert len(report["dense_forward_s"]) == 2  # --dense-scenes 2, the default
+
+
+def test_profile_check_runs_a_made_profile_against_its_baseline_and_the_original(tmp_path):
+    """benchmarks/profile_check.sh on the tiny VGGT: the made profile and its search baseline are timed in one
+    process; the original (a full-size profile, or absent in CI) is recorded as an error, not a crash."""
+    pytest.importorskip("vggt", reason="the tiny VGGT")
+    run_bench(tmp_path / "made", "--model", "vggt", "--tiny", "--image-hw", "56", "84")
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "PROFILE_CHECK_OPTIONS": "--tiny --device cpu",
+           "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}"}  # the script's python
+    proc = subprocess.run(["bash", str(ROOT / "benchmarks" / "profile_check.sh"), str(tmp_path / "check"),
+                           str(tmp_path / "made" / "profile_bench_profile.yaml"), "vggt", "2"],
+                          env=env, capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    model = json.loads((tmp_path / "check" / "e2e_profiles_2.json").read_text())["models"]["vggt"]
+    assert "error" in model["configs"]["saf3r-original"]
+    assert model["configs"]["saf3r-baseline"]["profile"].startswith("uniform:stride,stride=")
+    done = {(run["config"], run["frames"]) for run in model["runs"] if run.get("status") == "ok"}
+    assert {("saf3r-made", 2), ("saf3r-baseline", 2)} <= done
