@@ -42,6 +42,7 @@ def test_report_shows_kernels_sparsity_and_nmse(searched):
     assert f"budget: flops; FLOPs {cost['profile']:.4g} of dense at the calibration layout (baseline " \
            f"{cost['baseline']:.4g})" in text
     assert "estimated time: none (no latency table" in text
+    assert not prof.search["over_budget"] and "left out" not in text  # the default candidates are within it
     reasons = [r for row in prof.search["choice"]["reason"] for r in row]
     assert "choices: " + ", ".join(f"{r} {reasons.count(r)}" for r in sorted(set(reasons))) in text
     table = text.split("per-head NMSE, chosen / baseline:\n")[1].splitlines()
@@ -51,6 +52,15 @@ def test_report_shows_kernels_sparsity_and_nmse(searched):
     for heads in prof.layers:
         for spec in heads:
             assert f"{code(spec)} = {spec.label}" in text
+
+
+def test_report_names_the_kernels_the_budget_left_out():
+    gen = torch.Generator().manual_seed(1)
+    layers = [tuple(torch.randn(1, 3, LAYOUT.num_tokens, 16, generator=gen) for _ in range(3))]
+    prof = profile_qkv([(LAYOUT, None, layers)], 1, 3, 16, sparsity=0.8,
+                       candidates=[Dense(), Stride(64, keep_anchor=False), DinoTopK(topk=16, mode="block")])
+    text = report(prof, *stated_layout(prof, None, None, None))
+    assert "left out, over the flops budget: dense, " in text and prof.search["over_budget"][0] == "dense"
 
 
 def test_report_without_search_states_the_layout_it_uses():

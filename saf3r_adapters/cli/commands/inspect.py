@@ -144,7 +144,7 @@ def report(profile, layout, layout_source: str) -> str:
 
 def cost_lines(search) -> list[str]:
     """The search's budget, both costs of the profile and of the baseline (FLOPs; estimated time where a latency
-    table was available) and how many heads were chosen for which reason."""
+    table was available), the kernels the budget left out, and how many heads were chosen for which reason."""
     import collections
 
     cost = search.get("cost")
@@ -163,6 +163,9 @@ def cost_lines(search) -> list[str]:
     if measured:
         lines.append(f"measured global attention: {measured['profile']:.4g} s (baseline {measured['baseline']:.4g} s, "
                      f"ratio {measured['ratio']}) on {measured['device']}")
+    over = search.get("over_budget")
+    if over:  # e.g. every DINO Top-K under a GPU's time budget: the user should see what was never a candidate
+        lines.append(f"left out, over the {search.get('budget', 'flops')} budget: {', '.join(over)}")
     reasons = (search.get("choice") or {}).get("reason")
     if reasons:
         counts = collections.Counter(r for row in reasons for r in row)

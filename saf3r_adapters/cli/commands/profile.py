@@ -79,6 +79,7 @@ def run(args) -> int:
                       "s)")
     print(f"wrote {path}: {profile.model}, {profile.num_layers} global layers x {profile.num_heads} heads, "
           f"sparsity {search['sparsity']:.3f} (target {search['sparsity_target']}) on "
-          f"{search['layout']['num_frames']} frames, {search['budget']} budget: FLOPs {cost['flops']['profile']:.3f} of "
-          f"dense (baseline {cost['flops']['baseline']:.3f}){time_cost}; weights: {describe_weights(weights, seed)}")
+          f"{search['layout']['num_frames']} frames, {search['budget']} budget: "
+          f"FLOPs {cost['flops']['profile']:.3f} of dense (baseline {cost['flops']['baseline']:.3f}){time_cost}; "
+          f"weights: {describe_weights(weights, seed)}")
     return 0
