@@ -30,6 +30,8 @@ TINY_FRAMES = (2, 3)
 
 
 CONFIGS = ("dense", "upstream", "saf3r", "stride")
+COMPILE_REGIONS = ("dino_encoder", "frame_blocks", "heads")
+"""The timing regions ``--compile-regions`` can compile (``Adapter.timing_regions``' names)."""
 SEED_PROFILE = ".upstream/seed-profiles/{model}.json"
 """The default ``--profile``: the original SAF3R seed profile of each model."""
 PROFILE_LABEL = re.compile(r"[A-Za-z0-9_.-]+")
@@ -161,6 +163,20 @@ class LeanPath:
 def region_modules(adapter, model: nn.Module) -> dict[str, list[nn.Module]]:
     return {"global_attention": [site.module for site in adapter.global_sites(model)],
             **adapter.timing_regions(model)}
+
+
+def compile_regions(adapter, model: nn.Module, regions: list[str], backend: str) -> dict:
+    """``torch.compile`` the ``forward`` of every module of the named timing regions (issue 9's non-global lever),
+    for every configuration alike: they are outside the global-attention modules saf3r patches. Instance
+    attributes, so the timing hooks stay outside the compiled code. Dynamic shapes: one graph serves every S (a
+    new S is not a recompile inside a timed run). Returns the record of what was compiled."""
+    available = adapter.timing_regions(model)
+    compiled = [region for region in regions if region in available]
+    for region in compiled:
+        for module in available[region]:
+            module.forward = torch.compile(module.forward, backend=backend, dynamic=True)
+    return {"regions": compiled, "absent": [region for region in regions if region not in available],
+            "modules": sum(len(available[region]) for region in compiled), "backend": backend, "dynamic": True}
 
 
 def stride_for(model, adapter, layout, target: float):
@@ -306,6 +322,10 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
     if "stride" in args.configs:
         configs += [Config(f"stride-{target:.2f}", on_lean, sparsity_target=target) for target in args.sparsity]
 
+    if args.compile_regions:
+        entry["compiled"] = compile_regions(adapter, model, args.compile_regions, args.compile_backend)
+        log(f"[{name}] compiled {entry['compiled']['modules']} modules of {', '.join(entry['compiled']['regions'])} "
+            f"({args.compile_backend}, dynamic shapes; the warm-ups pay the compile)")
     timer = SpanTimer(Clock(device))
     for region, modules in region_modules(adapter, model).items():
         timer.time_modules(region, modules)
@@ -537,6 +557,12 @@ def parse_args(argv=None):
     parser.add_argument("--lean-dtype", choices=["bf16", "fp32"], default="bf16",
                         help="lean path: storage dtype of what it keeps (VGGT: the kept layer outputs)")
     parser.add_argument("--no-lean", action="store_true", help="no lean path for any config")
+    parser.add_argument("--compile-regions", nargs="+", default=[], choices=COMPILE_REGIONS, metavar="REGION",
+                        help="torch.compile these timing regions of every configuration alike (dino_encoder, "
+                             "frame_blocks, heads: what the adapter times apart); the warm-ups pay the compile")
+    parser.add_argument("--compile-backend", default="inductor",
+                        help="torch.compile backend for --compile-regions (default inductor; aot_eager / eager: "
+                             "the CPU test of the plumbing)")
     parser.add_argument("--quick", action="store_true", help=f"S {QUICK_FRAMES}, no stride sweep")
     parser.add_argument("--device", default="cuda")
     parser.add_argument("--dtype", choices=["bf16", "fp32"], help="autocast dtype (default bf16 on CUDA, fp32 "

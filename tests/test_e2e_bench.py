@@ -73,3 +73,46 @@ def test_labelled_profiles_run_as_configurations_in_one_process(tmp_path):
     for label in ("saf3r-s4", "saf3r-qp"):
         assert runs[label]["status"] == "ok" and "speedup_vs_dense" in runs[label] and runs[label]["sparsity"] > 0
     assert out.with_suffix(".png").stat().st_size > 0
+
+
+def test_compiled_regions_give_the_same_outputs(tmp_path):
+    """--compile-regions compiles the frame blocks' and the heads' forwards (dynamo traces the upstream code, here
+    with the aot_eager backend: no C++ compile on the CPU); the model's outputs are unchanged at two S."""
+    from saf3r_vggt.adapter import VGGTAdapter
+
+    pytest.importorskip("vggt", reason=f"upstream VGGT is not installed: {VGGTAdapter.install_hint}")
+    import torch
+
+    adapter = VGGTAdapter()
+    torch.manual_seed(0)
+    model = adapter.tiny().eval()
+    inputs = {s: adapter.example_inputs(model, s, (56, 84)) for s in (2, 3)}
+    with torch.no_grad():
+        before = {s: model(*args, **kwargs) for s, (args, kwargs) in inputs.items()}
+        record = e2e_bench.compile_regions(adapter, model, ["frame_blocks", "heads"], "aot_eager")
+        after = {s: model(*args, **kwargs) for s, (args, kwargs) in inputs.items()}
+    assert record == {"regions": ["frame_blocks", "heads"], "absent": [], "modules": 4 + 3,
+                      "backend": "aot_eager", "dynamic": True}
+    for s in inputs:
+        for key, value in before[s].items():
+            if isinstance(value, torch.Tensor):
+                torch.testing.assert_close(after[s][key], value, rtol=1e-5, atol=1e-5, msg=f"S={s} {key}")
+
+
+def test_e2e_bench_records_the_compiled_regions(tmp_path):
+    from saf3r_vggt.adapter import VGGTAdapter
+
+    pytest.importorskip("vggt", reason=f"upstream VGGT is not installed: {VGGTAdapter.install_hint}")
+    out = tmp_path / "e2e.json"
+    cmd = [sys.executable, str(REPO / "benchmarks" / "e2e_bench.py"), "--out", str(out), "--device", "cpu",
+           "--tiny", "--models", "vggt", "--frames", "2", "--configs", "dense", "saf3r",
+           "--profile", "uniform:stride,stride=4", "--compile-regions", "frame_blocks", "--compile-backend", "eager"]
+    done = subprocess.run(cmd, capture_output=True, text=True, cwd=REPO, timeout=120)
+    assert done.returncode == 0, done.stderr[-3000:]
+    entry = json.loads(out.read_text())["models"]["vggt"]
+    assert entry["compiled"] == {"regions": ["frame_blocks"], "absent": [], "modules": 4, "backend": "eager",
+                                 "dynamic": True}
+    assert {r["config"]: r["status"] for r in entry["runs"]} == {"dense": "ok", "saf3r": "ok"}
+    bad = subprocess.run(cmd[:-4] + ["--compile-regions", "trunk"], capture_output=True, text=True, cwd=REPO,
+                         timeout=120)
+    assert bad.returncode == 2 and "--compile-regions" in bad.stderr.strip().splitlines()[-1]
