@@ -170,6 +170,9 @@ def compile_regions(adapter, model: nn.Module, regions: list[str], backend: str)
     for every configuration alike: they are outside the global-attention modules saf3r patches. Instance
     attributes, so the timing hooks stay outside the compiled code. Dynamic shapes: one graph serves every S (a
     new S is not a recompile inside a timed run). Returns the record of what was compiled."""
+    # VGGT's RoPE sizes its table by int(positions.max()): a graph break in every frame attention, unless dynamo
+    # may trace the scalar (the compiled code then takes it as a runtime value; outputs unchanged, tested).
+    torch._dynamo.config.capture_scalar_outputs = True
     available = adapter.timing_regions(model)
     compiled = [region for region in regions if region in available]
     for region in compiled:
