@@ -99,7 +99,8 @@ def test_compiled_regions_give_the_same_outputs(tmp_path):
     assert counters["stats"]["unique_graphs"] > 0
     # VGGT's RoPE int(positions.max()) is traced, not a graph break in every frame attention. (Other breaks depend on
     # the process: after the DA3 tests, dynamo skips torch.linspace in the heads.)
-    assert not [reason for reason in counters["graph_break"] if "Tensor.item()" in reason], dict(counters["graph_break"])
+    breaks = dict(counters["graph_break"])
+    assert not [reason for reason in breaks if "Tensor.item()" in reason], breaks
     for s in inputs:
         for key, value in before[s].items():
             if isinstance(value, torch.Tensor):
