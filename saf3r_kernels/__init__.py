@@ -3,10 +3,11 @@ from .context import KernelContext
 from .dispatch import HeadGroup, LayerPlan, run_layer
 from .kinds import KINDS, Kind, register_fast, register_kind, spec_from_dict
 from .layout import TokenLayout
-from .specs import AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelSpec, OwnFrame, QProbeTopK, Skip, Stride
+from .specs import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelSpec, OwnFrame, QProbeTopK, Skip, Stride,
+                    built_from_qk)
 
 __all__ = [
     "KINDS", "AnchorFrame", "BroadcastAnchor", "Dense", "DinoTopK", "HeadGroup", "KernelContext", "KernelSpec",
     "Kind", "LayerPlan", "OwnFrame", "QProbeTopK", "Skip", "Stride", "TokenLayout", "register_fast",
-    "register_kind", "run_layer", "spec_from_dict",
+    "built_from_qk", "register_kind", "run_layer", "spec_from_dict",
 ]

@@ -78,6 +78,13 @@ class KernelSpec:
 _ABBREVIATIONS = {"stride": "s", "topk": "k", "offset": "o", "block": "b", "special_stride": "ss"}
 
 
+def built_from_qk(index_key: tuple | None) -> bool:
+    """Whether the per-input index ``index_key`` (:attr:`KernelSpec.index_key`) is built from a head's own q·k
+    (``dino_topk(source="qk")``: the input's first such head builds it, the later ones reuse it) rather than from
+    the DINO features."""
+    return index_key is not None and index_key[0] == "qk"
+
+
 def _default(cls, name):
     f = {f.name: f for f in dataclasses.fields(cls)}[name]
     return f.default  # dataclasses.MISSING for required parameters, which therefore always show

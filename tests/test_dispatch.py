@@ -5,7 +5,7 @@ import torch.nn.functional as F
 
 from saf3r_kernels.context import ParkedTensors
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, HeadGroup, KernelContext, LayerPlan,
-                           OwnFrame, QProbeTopK, Skip, Stride, TokenLayout, run_layer)
+                           OwnFrame, QProbeTopK, Skip, Stride, TokenLayout, built_from_qk, run_layer)
 
 LAYOUT = TokenLayout(3, (4, 5), special_before=5, anchor_frame=1)
 # Several kinds in one layer, heads of one spec not adjacent.
@@ -187,3 +187,9 @@ def test_dino_heads_share_an_index_by_source_and_topk_only():
     assert DinoTopK(topk=4, mode="block", block=8).index_key == DinoTopK(topk=4, special_stride=3).index_key
     keys = {DinoTopK(topk=4).index_key, DinoTopK(topk=4, source="qk").index_key, DinoTopK(topk=8, source="qk").index_key}
     assert len(keys) == 3
+
+
+def test_only_qk_source_indices_are_built_from_a_heads_qk():
+    assert built_from_qk(DinoTopK(topk=8, source="qk", mode="block").index_key)
+    assert not built_from_qk(DinoTopK(topk=8).index_key)
+    assert not built_from_qk(Stride(4).index_key) and not built_from_qk(None)

@@ -16,7 +16,7 @@ import torch
 from torch import nn
 
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelContext, KernelSpec, LayerPlan,
-                           OwnFrame, QProbeTopK, Stride, TokenLayout, run_layer)
+                           OwnFrame, QProbeTopK, Stride, TokenLayout, built_from_qk, run_layer)
 from saf3r_kernels.dispatch import implementation
 from saf3r_kernels.kinds import bytes_per_head
 
@@ -255,8 +255,7 @@ class HeadSearch:
     def available(self, layer: int, c: int) -> slice:
         """Heads of ``layer`` where candidate ``c`` can be scored as it runs: all, except for q·k DINO candidates
         (only from the index owner on: the owner layer's heads from the owner head, the later layers' all)."""
-        group = self.candidates[c].index_key
-        if group is None or group[0] != "qk":
+        if not built_from_qk(self.candidates[c].index_key):
             return slice(0, self.num_heads)
         owner_layer, owner_head = self.qk_index_owner
         if layer < owner_layer:
@@ -359,8 +358,8 @@ class HeadSearch:
             group = spec.index_key
             if group is not None:
                 groups.setdefault(group, []).append(c)
-        qk_groups = [g for g in groups if g[0] == "qk"]
-        dino_groups = [g for g in groups if g[0] != "qk"]
+        qk_groups = [g for g in groups if built_from_qk(g)]
+        dino_groups = [g for g in groups if not built_from_qk(g)]
         options = []
         for qk in [None, *qk_groups]:
             for r in range(len(dino_groups) + 1):
@@ -431,8 +430,7 @@ class HeadSearch:
         dense = Dense().flops(self.layout, self.head_dim)
         labels = [spec.label for spec in self.candidates]
         costs = self.time_costs if self.budget_kind == "time" else self.flop_costs
-        used_qk = sorted({key[1] for heads in layers for spec in heads
-                          if (key := spec.index_key) is not None and key[0] == "qk"})
+        used_qk = sorted({spec.topk for heads in layers for spec in heads if built_from_qk(spec.index_key)})
         profile.search = {
             "method": f"per-head lowest NMSE among kernels within the {self.budget_kind} budget of the "
                       "uniform-stride baseline",

@@ -14,7 +14,7 @@ import torch
 import torch.distributed as dist
 from torch import nn
 
-from saf3r_kernels import KernelContext, LayerPlan, TokenLayout, run_layer
+from saf3r_kernels import KernelContext, LayerPlan, TokenLayout, built_from_qk, run_layer
 
 from saf3r_adapters.core.adapter import Adapter
 from saf3r_adapters.core.errors import Saf3rError
@@ -132,9 +132,8 @@ def qk_index_sources(profile: Profile) -> dict[int, tuple[int, int]]:
     sources: dict[int, tuple[int, int]] = {}
     for layer, specs in enumerate(profile.layers):
         for head, spec in enumerate(specs):
-            key = spec.index_key  # ("qk", topk) for a source="qk" head
-            if key is not None and key[0] == "qk":
-                sources.setdefault(key[1], (layer, head))
+            if built_from_qk(spec.index_key):
+                sources.setdefault(spec.topk, (layer, head))
     return sources
 
 
@@ -431,7 +430,7 @@ class ParallelPatchHandle(PatchHandle):
             if src_layer != layer:
                 continue
             for rank in range(assignment.world):
-                uses = any(self.profile.layers[lay][h].index_key == ("qk", topk)
+                uses = any(built_from_qk((spec := self.profile.layers[lay][h]).index_key) and spec.topk == topk
                            for lay in range(layer, len(self.profile.layers)) for h in assignment.heads[lay][rank])
                 if uses and src_head not in assignment.heads[layer][rank] and src_head not in extra[rank]:
                     extra[rank].append(src_head)
