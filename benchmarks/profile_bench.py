@@ -35,8 +35,7 @@ from pathlib import Path
 
 import torch
 
-from saf3r_adapters.profiling.latency import latency_table
-from saf3r_adapters.profiling.profiler import layout_from_dict, profile_model, profile_qkv, resolve_budget, scene_call
+from saf3r_adapters.profiling.profiler import layout_from_dict, profile_model, profile_qkv, scene_call, search_budget
 from saf3r_kernels import TokenLayout
 
 VGGT_LAYERS, VGGT_HEADS, VGGT_HEAD_DIM, VGGT_SPECIAL, DINO_DIM = 24, 16, 64, 5, 1024
@@ -78,10 +77,10 @@ def run_synthetic(args, device) -> dict:
                                             args.seed, seconds),
                            layers, VGGT_HEADS, VGGT_HEAD_DIM, sparsity=args.sparsity, adapter="vggt", model="vggt",
                            description=f"{scenes} synthetic VGGT-shaped scenes", backend=args.backend,
-                           time_candidates=args.time_candidates, budget=args.budget, latency=latency,
+                           time_candidates=args.time_candidates, budget=budget, latency=latency,
                            progress=True, measure_time=args.measure_time)
 
-    latency = latency_table(device, measure=args.budget == "time", backend=args.backend)
+    budget, latency = search_budget(args.budget, device, backend=args.backend)  # one for warm-up and search
 
     # Warm-up: one layer at the full size compiles and autotunes the Triton kernels (per process, once).
     start = time.perf_counter()
@@ -161,7 +160,6 @@ def main(argv=None) -> int:
     if device.type == "cuda" and not torch.cuda.is_available():
         raise SystemExit("profile_bench needs a CUDA GPU (--device cpu with a small --grid / --tiny: a smoke test)")
     cuda = device.type == "cuda"
-    args.budget = resolve_budget(args.budget, device)  # one budget for the warm-up, the search and the record
     args.dtype = torch.bfloat16 if cuda else torch.float32
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

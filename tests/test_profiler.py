@@ -17,7 +17,8 @@ from saf3r_adapters.profiling.calibration import (CalibrationScene, eth3d_scene_
 from saf3r_adapters.cli import main as cli_main
 from saf3r_adapters.evaluation.datasets import uniform_frame_indices
 from saf3r_adapters.profiling.profiler import (TIE_ATOL, TIE_RTOL, HeadSearch, baseline_stride, default_candidates,
-                                     layout_from_dict, profile_qkv, resolve_budget, select_head)
+                                     layout_from_dict, profile_qkv, resolve_budget, search_budget,
+                                     select_head)
 from saf3r_adapters.profiling.synthetic import planted_scene
 from saf3r_kernels import (AnchorFrame, Dense, DinoTopK, KernelContext, KernelSpec, LayerPlan, QProbeTopK,
                            Stride, TokenLayout, run_layer)
@@ -234,6 +235,9 @@ def test_the_auto_budget_is_time_on_a_gpu_and_flops_elsewhere():
     q, k, v = random_qkv(layout)
     prof = profile_qkv([(layout, None, [(q, k, v)])], 1, 3, 16)  # no device: the FLOP budget
     assert prof.search["budget"] == "flops"
+    assert search_budget("auto", None) == ("flops", None)  # no device: no table looked up
+    table = object()
+    assert search_budget("auto", "cuda", table) == ("time", table)  # a given table is used as it is
 
 
 def test_a_layer_never_scored_is_an_error():

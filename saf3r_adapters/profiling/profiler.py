@@ -67,6 +67,20 @@ def resolve_budget(budget: str, device: torch.device | str) -> str:
     return budget
 
 
+def search_budget(budget: str, device: torch.device | str | None, latency: LatencyTable | None = None,
+                  backend: str = "auto") -> tuple[str, LatencyTable | None]:
+    """``(budget, latency)`` a search on ``device`` runs with: the budget resolved (:func:`resolve_budget`; no
+    device: as on the CPU) and, unless given, the device's latency table
+    (:func:`saf3r_adapters.profiling.latency.latency_table`: measured now if there is none and the budget is time;
+    under flops only used, if found, for the record's time estimates). No device, no table is looked up."""
+    budget = resolve_budget(budget, device if device is not None else "cpu")
+    if latency is None and device is not None:
+        from saf3r_adapters.profiling.latency import latency_table
+
+        latency = latency_table(device, measure=budget == "time", backend=backend)
+    return budget, latency
+
+
 def baseline_stride(layout: TokenLayout, head_dim: int, sparsity: float) -> Stride:
     """The uniform-stride baseline: the smallest stride whose FLOP cost on ``layout`` leaves at least ``sparsity``.
 
@@ -583,17 +597,13 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
         measure_time: time the chosen profile and the baseline afterwards (:meth:`HeadSearch.measure`); default:
             with ``budget="time"``.
         budget: ``"flops"``, ``"time"`` or ``"auto"`` (:data:`AUTO_BUDGET`: time if ``device`` is CUDA).
-        device: where the q/k/v are: picks the ``"auto"`` budget, and the latency table a time budget without
-            ``latency`` uses (measured and cached if there is none). None: the FLOP budget for ``"auto"``.
+        device: where the q/k/v are: picks the ``"auto"`` budget and, without ``latency``, the table
+            (:func:`search_budget`). None: the FLOP budget for ``"auto"``, no table looked up.
         The other arguments are those of :class:`HeadSearch`.
     Returns:
         The chosen :class:`Profile` (adapter and model names as given), with its search record.
     """
-    budget = resolve_budget(budget, device if device is not None else "cpu")
-    if budget == "time" and latency is None and device is not None:
-        from saf3r_adapters.profiling.latency import latency_table
-
-        latency = latency_table(device, backend=backend)
+    budget, latency = search_budget(budget, device, latency, backend)
     search = HeadSearch(num_layers, num_heads, head_dim, sparsity, candidates, dino_sources,
                         backend=backend, chunk_bytes=chunk_bytes, time_candidates=time_candidates, budget=budget,
                         latency=latency, qk_index_owner=qk_index_owner)
@@ -646,10 +656,8 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
             ``search["cost"]["measured"]``); default: with ``budget="time"``.
         budget: ``"flops"``, ``"time"``, or ``"auto"`` (default, :data:`AUTO_BUDGET`: time on a CUDA model,
             flops elsewhere); the one used is ``profile.search["budget"]``.
-        chunk_bytes, time_candidates, latency, qk_index_owner: see :class:`HeadSearch`. Without
-            ``latency`` the device's table is looked up (:func:`saf3r_adapters.profiling.latency.latency_table`): measured
-            now if there is none and ``budget="time"``; with ``"flops"`` only used, if found, for the record's
-            time estimates.
+        chunk_bytes, time_candidates, latency, qk_index_owner: see :class:`HeadSearch`. Without ``latency`` the
+            model's device's table is looked up (:func:`search_budget`).
     Returns:
         A :class:`Profile` whose heads use the chosen kernels; ``profile.search`` records the calibration set, the
         target and achieved sparsity, the metric, the per-head NMSE of the chosen and baseline kernels (and of every
@@ -665,11 +673,7 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
     num_heads, head_dim = sites[0].num_heads, sites[0].head_dim
     dino_sources = ("dino", "qk") if adapter.dino_tap(model) is not None else ("qk",)
     device = next(model.parameters()).device
-    budget = resolve_budget(budget, device)
-    if latency is None:  # the time budget needs a table (measured now if there is none); flops reports one if any
-        from saf3r_adapters.profiling.latency import latency_table
-
-        latency = latency_table(device, measure=budget == "time", backend=backend)
+    budget, latency = search_budget(budget, device, latency, backend)
     search = HeadSearch(len(sites), num_heads, head_dim, sparsity, candidates, dino_sources, layout,
                         backend, chunk_bytes, time_candidates, budget, latency, qk_index_owner)
     dense = uniform_profile(model, "dense", adapter=adapter)
