@@ -12,11 +12,11 @@ limit=${3:-480}
 shift $(( $# < 3 ? $# : 3 ))
 mkdir -p "$out"
 export PYTHONUNBUFFERED=1 PYTHONPATH=.:.upstream SAF3R_CACHE_DIR="$out/cache"
-table=$(python -c "from saf3r_adapters.profiling.latency import cache_dir, device_name, table_file
-print(cache_dir() / table_file(device_name('cuda')))")
+# One Python start (torch and CUDA) for both paths: where the search caches this card's table, and the shipped one.
+IFS=$'\t' read -r table shipped < <(python -c "from saf3r_adapters.profiling.latency import SHIPPED_DIR, cache_dir, device_name, table_file
+name = table_file(device_name('cuda'))
+print(cache_dir() / name, SHIPPED_DIR / name if (SHIPPED_DIR / name).is_file() else '', sep='\t')")
 mkdir -p "$SAF3R_CACHE_DIR"
-shipped=$(python -c "from saf3r_adapters.profiling.latency import SHIPPED_DIR, device_name, table_file
-p = SHIPPED_DIR / table_file(device_name('cuda')); print(p if p.is_file() else '')")
 if [ -n "$shipped" ]; then  # the search uses the shipped table whatever is measured: do not spend the time
     echo "profiler_table: saf3r ships $shipped for this card; not measuring one" | tee -a "$out/profiler.log"
 else
