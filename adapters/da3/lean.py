@@ -50,7 +50,7 @@ class LeanHandle(LeanPathHandle):
     """
 
     def __init__(self, vit: nn.Module, keep_layers: Iterable[int]):
-        self._vit, self.keep_layers = vit, tuple(keep_layers)
+        self.keep_layers = tuple(keep_layers)
         super().__init__(vit, {"get_intermediate_layers": self._get_intermediate_layers},
                          owner_name="backbone.pretrained")
         try:
@@ -65,7 +65,7 @@ class LeanHandle(LeanPathHandle):
         """Upstream ``get_intermediate_layers(x [B, S, 3, H, W], n, export_feat_layers)`` →
         ``(((features [B, S, P, C or 2C], camera token [B, S, C or 2C]), ...), aux features)``, the same values;
         each raw layer output is released as soon as its features exist."""
-        vit = self._vit
+        vit = self._owner  # the ViT (InstanceOverrides' owner)
         outputs, aux = vit._get_intermediate_layers_not_chunked(x, n, export_feat_layers=list(export_feat_layers),
                                                                **kwargs)
         dim, skip = vit.embed_dim, 1 + vit.num_register_tokens
@@ -91,7 +91,7 @@ class LeanHandle(LeanPathHandle):
         """What a benchmark records of this lean path: ``keep_layers`` (the ViT blocks the heads read) and per frame
         count the fp32 bytes of one raw layer output ``[1, S, 1+P, 2C]``, which is no longer kept next to its
         features."""
-        vit = self._vit
+        vit = self._owner  # the ViT (InstanceOverrides' owner)
         tokens = (image_hw[0] // vit.patch_size) * (image_hw[1] // vit.patch_size) + 1 + vit.num_register_tokens
         return {"keep_layers": list(self.keep_layers), "keeps": "normalized layer outputs only (no raw copy)",
                 "dtype": "as produced",
