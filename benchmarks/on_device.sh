@@ -18,15 +18,15 @@ fi
 { nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv; git rev-parse HEAD; git status --short; } \
     >"$R/card_and_commit.txt" 2>&1
 total=${ON_DEVICE_TOTAL_S:-570}  # under the call's limit (600 s), so that the tarball is always made
+step_limit=${ON_DEVICE_STEP_S:-580}
 for step in "$@"; do
     left=$(( total - SECONDS - 5 ))
-    limit=$(( left < ${ON_DEVICE_STEP_S:-580} ? left : ${ON_DEVICE_STEP_S:-580} ))
+    limit=$(( left < step_limit ? left : step_limit ))
+    echo "on_device: step: $step" | tee -a "$R/on_device.log"
     if [ "$limit" -lt 1 ]; then
-        echo "on_device: step: $step" | tee -a "$R/on_device.log"
         echo "on_device: exit status skipped (no time left)" | tee -a "$R/on_device.log"
         continue
     fi
-    echo "on_device: step: $step" | tee -a "$R/on_device.log"
     timeout "$limit" bash -c "$step" 2>&1 | tee -a "$R/on_device.log" | grep -v '^ \|it/s\]\|layer/s\]'
     echo "on_device: exit status ${PIPESTATUS[0]}" | tee -a "$R/on_device.log"
 done
