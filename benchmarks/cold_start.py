@@ -13,6 +13,9 @@ Per model, four child processes share one Triton cache folder (``TRITON_CACHE_DI
    is the default cuDNN backend building one execution plan per new SDPA shape: saf3r calls SDPA at many shapes
    (one per kept-key count and run width), dense at one. If saf3r's first/second is near 1 here and not in 3, that
    is it (the flash backend is slower per call, so this is a diagnosis, not a setting).
+5. ``warm_cache_dense_first_sparse_flash``: as 3, with only saf3r's own SDPA calls on kept keys restricted so
+   (``SAF3R_SPARSE_SDPA=flash``, :mod:`saf3r_kernels.attend`): the model's frame attention keeps cuDNN. Its warm
+   (second) forward against 3's says what the setting costs once planned.
 
 Reported per process and configuration: the first and second forward's latency (CUDA events, after a
 synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; the number of
@@ -49,6 +52,7 @@ def child(args) -> dict:
 
     import saf3r_adapters as saf3r
     from saf3r_adapters.running.inference import resolve_profile
+    from saf3r_kernels.attend import sparse_sdpa_choice
 
     device = torch.device(args.device)
     cuda = device.type == "cuda"
@@ -85,6 +89,7 @@ def child(args) -> dict:
 
         backends = sdpa_kernel([SDPBackend.FLASH_ATTENTION, SDPBackend.EFFICIENT_ATTENTION])
     record["sdpa"] = args.sdpa
+    record["sparse_sdpa"] = sparse_sdpa_choice()  # as this process reads it
     with backends:
         for label in args.order.split(","):
             handle = saf3r.patch(model, profile, adapter=adapter) if label == "saf3r" else nullcontext()
@@ -119,16 +124,18 @@ def main(argv=None) -> int:
         cache = tempfile.mkdtemp(prefix=f"triton-cache-{model}-")
         env = {**os.environ, "TRITON_CACHE_DIR": cache}
         runs = {}
-        for name, frames, order, sdpa in (("empty_cache", args.frames[0], "saf3r,dense", "default"),
-                                          ("warm_cache_new_s", args.frames[1], "saf3r,dense", "default"),
-                                          ("warm_cache_dense_first", args.frames[1], "dense,saf3r", "default"),
-                                          ("warm_cache_dense_first_flash", args.frames[1], "dense,saf3r", "flash")):
+        for name, frames, order, sdpa, sparse_sdpa in (
+                ("empty_cache", args.frames[0], "saf3r,dense", "default", "default"),
+                ("warm_cache_new_s", args.frames[1], "saf3r,dense", "default", "default"),
+                ("warm_cache_dense_first", args.frames[1], "dense,saf3r", "default", "default"),
+                ("warm_cache_dense_first_flash", args.frames[1], "dense,saf3r", "flash", "default"),
+                ("warm_cache_dense_first_sparse_flash", args.frames[1], "dense,saf3r", "default", "flash")):
             started = time.perf_counter()
             proc = subprocess.run([sys.executable, __file__, "--model", model, "--child-frames", str(frames),
                                    "--order", order, "--sdpa", sdpa, "--profile", args.profile,
                                    "--device", args.device, *(["--tiny"] if args.tiny else []),
                                    "--upstream-path", *args.upstream_path],
-                                  env=env, capture_output=True, text=True)
+                                  env={**env, "SAF3R_SPARSE_SDPA": sparse_sdpa}, capture_output=True, text=True)
             if proc.returncode != 0:
                 runs[name] = {"error": proc.stderr.strip().splitlines()[-1] if proc.stderr.strip() else "failed"}
                 print(proc.stderr[-3000:], file=sys.stderr)

@@ -7,9 +7,9 @@ kept keys once and call SDPA on the compact K/V; the per-query kinds compute sof
 from __future__ import annotations
 
 import torch
-import torch.nn.functional as F
 
 from . import indices
+from .attend import attend
 from .context import KernelContext
 from .specs import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip,
                     Stride)
@@ -26,7 +26,7 @@ def gather_keys(x: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
 
 
 def dense(spec: Dense, q, k, v, ctx):
-    return F.scaled_dot_product_attention(q, k, v)
+    return attend(q, k, v)
 
 
 def skip(spec: Skip, q, k, v, ctx):
@@ -35,12 +35,12 @@ def skip(spec: Skip, q, k, v, ctx):
 
 def shared_keys(spec: Stride | AnchorFrame, q, k, v, ctx: KernelContext):
     index = indices.static_keys_for(spec, ctx, q.device)
-    return F.scaled_dot_product_attention(q, gather_keys(k, index), gather_keys(v, index))
+    return attend(q, gather_keys(k, index), gather_keys(v, index))
 
 
 def qprobe_topk(spec: QProbeTopK, q, k, v, ctx: KernelContext):
     index = indices.qprobe_keys(spec, q, k, ctx)
-    return F.scaled_dot_product_attention(q, gather_keys(k, index), gather_keys(v, index))
+    return attend(q, gather_keys(k, index), gather_keys(v, index))
 
 
 def own_frame(spec: OwnFrame, q, k, v, ctx: KernelContext):
@@ -52,9 +52,9 @@ def own_frame(spec: OwnFrame, q, k, v, ctx: KernelContext):
     if g:
         kf = torch.cat([kf, k[:, :, s * t:, None].transpose(2, 3).expand(b, h, s, g, d)], dim=3)
         vf = torch.cat([vf, v[:, :, s * t:, None].transpose(2, 3).expand(b, h, s, g, d)], dim=3)
-    out = F.scaled_dot_product_attention(qf, kf, vf).reshape(b, h, s * t, d)
+    out = attend(qf, kf, vf).reshape(b, h, s * t, d)
     if g:
-        out = torch.cat([out, F.scaled_dot_product_attention(q[:, :, s * t:], k, v)], dim=2)
+        out = torch.cat([out, attend(q[:, :, s * t:], k, v)], dim=2)
     return out
 
 
@@ -67,7 +67,7 @@ def broadcast_anchor(spec: BroadcastAnchor, q, k, v, ctx: KernelContext):
     attn = scores.softmax(dim=-1)  # [B, H, T, T]
     out = (attn[:, :, None] @ v[:, :, :s * t].float().reshape(b, h, s, t, d)).reshape(b, h, s * t, d).to(v.dtype)
     if lay.global_tokens:
-        out = torch.cat([out, F.scaled_dot_product_attention(q[:, :, s * t:], k, v)], dim=2)
+        out = torch.cat([out, attend(q[:, :, s * t:], k, v)], dim=2)
     return out
 
 
@@ -122,7 +122,7 @@ def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
     out = torch.empty_like(v)
     special_keys = torch.arange(0, n, spec.special_stride, device=q.device)
     if special.numel():
-        out[:, :, special] = F.scaled_dot_product_attention(
+        out[:, :, special] = attend(
             q[:, :, special], gather_keys(k, special_keys), gather_keys(v, special_keys))
     members = block_members(key_index, lay, spec.block) if spec.mode == "block" else None
     for start in range(0, patch.numel(), QUERY_CHUNK):

@@ -1,4 +1,4 @@
-"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the four processes run, each in its order and
+"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the five processes run, each in its order and
 SDPA setting, and the report holds every first/second forward."""
 import json
 import subprocess
@@ -18,12 +18,15 @@ def test_cold_start_cpu_smoke(tmp_path):
                            "--device", "cpu", "--tiny"], capture_output=True, text=True, cwd=ROOT, timeout=300)
     assert proc.returncode == 0, proc.stderr[-3000:]
     runs = json.loads(out.read_text())["models"]["vggt"]
-    expected = {"empty_cache": ("saf3r,dense", "default", 2), "warm_cache_new_s": ("saf3r,dense", "default", 3),
-                "warm_cache_dense_first": ("dense,saf3r", "default", 3),
-                "warm_cache_dense_first_flash": ("dense,saf3r", "flash", 3)}
-    for name, (order, sdpa, frames) in expected.items():
+    expected = {"empty_cache": ("saf3r,dense", "default", "default", 2),
+                "warm_cache_new_s": ("saf3r,dense", "default", "default", 3),
+                "warm_cache_dense_first": ("dense,saf3r", "default", "default", 3),
+                "warm_cache_dense_first_flash": ("dense,saf3r", "flash", "default", 3),
+                "warm_cache_dense_first_sparse_flash": ("dense,saf3r", "default", "flash", 3)}
+    for name, (order, sdpa, sparse_sdpa, frames) in expected.items():
         run = runs[name]
-        assert (run["order"], run["sdpa"], run["frames"]) == (order, sdpa, frames), name
+        assert (run["order"], run["sdpa"], run["sparse_sdpa"], run["frames"]) == (order, sdpa, sparse_sdpa, frames), \
+            name
         assert list(k for k in run if k in ("saf3r", "dense")) == order.split(","), name
         for label in ("saf3r", "dense"):
             assert run[label]["first"]["host_s"] > 0 and run[label]["first_over_second"] > 0

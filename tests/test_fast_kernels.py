@@ -58,11 +58,14 @@ def test_every_kind_has_fast_path_cases():
     assert {spec.kind for spec in TORCH_CASES} | {DinoTopK.kind} == set(KINDS)
 
 
+@pytest.mark.parametrize("sparse_sdpa", ["default", "flash"])
 @pytest.mark.parametrize("dtype", [torch.float32, torch.float16], ids=lambda d: str(d).split(".")[-1])
 @pytest.mark.parametrize("layout_name", sorted(LAYOUTS))
 @pytest.mark.parametrize("spec", TORCH_CASES, ids=lambda s: s.label)
-def test_torch_fast_paths_against_the_oracle(spec, layout_name, dtype):
+def test_torch_fast_paths_against_the_oracle(spec, layout_name, dtype, sparse_sdpa, monkeypatch):
     from saf3r_kernels import fast  # noqa: F401  (fills in the kinds' fast paths)
+
+    monkeypatch.setenv("SAF3R_SPARSE_SDPA", sparse_sdpa)
 
     layout = LAYOUTS[layout_name]
     q, k, v = _qkv(layout, dtype=dtype)
@@ -112,6 +115,29 @@ def test_an_unknown_token_schedule_is_one_clear_error(monkeypatch):
         fast.token_schedule()
     monkeypatch.delenv("SAF3R_DINO_SCHEDULE")
     assert fast.token_schedule() == "block_diagonal"
+
+
+def test_sparse_sdpa_choice_picks_the_backends_and_rejects_an_unknown_one(monkeypatch):
+    """``flash`` turns cuDNN off for the kernels' SDPA calls (it plans per shape); ``default`` leaves torch's choice."""
+    from saf3r_kernels import attend as attend_module
+
+    seen = []
+    real = attend_module.F.scaled_dot_product_attention
+
+    def recording(q, k, v):
+        seen.append(torch.backends.cuda.cudnn_sdp_enabled())
+        return real(q, k, v)
+
+    monkeypatch.setattr(attend_module.F, "scaled_dot_product_attention", recording)
+    q = torch.randn(1, 2, 5, 8)
+    for choice in ("default", "flash"):
+        monkeypatch.setenv("SAF3R_SPARSE_SDPA", choice)
+        torch.testing.assert_close(attend_module.attend(q, q, q), real(q, q, q))
+    assert seen == [True, False]
+    assert torch.backends.cuda.cudnn_sdp_enabled()  # restored after the call
+    monkeypatch.setenv("SAF3R_SPARSE_SDPA", "cudnn")
+    with pytest.raises(ValueError, match="SAF3R_SPARSE_SDPA='cudnn': expected one of default, flash"):
+        attend_module.attend(q, q, q)
 
 
 def test_token_tiles_are_spatially_coherent():
