@@ -1,6 +1,6 @@
 """Cold-process cost of saf3r's kernels: what a user's first forward pays, in fresh processes.
 
-Per model, four child processes share one Triton cache folder (``TRITON_CACHE_DIR``):
+Per model, five child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
 
 1. ``empty_cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
    then dense twice.
@@ -44,6 +44,15 @@ from contextlib import nullcontext
 from pathlib import Path
 
 TINY_IMAGE_HW = (56, 84)
+
+
+PROCESSES = (  # name, at the first S (else the second), forward order, SDPA backends, $SAF3R_SPARSE_SDPA
+    ("empty_cache", True, "saf3r,dense", "default", "default"),
+    ("warm_cache_new_s", False, "saf3r,dense", "default", "default"),
+    ("warm_cache_dense_first", False, "dense,saf3r", "default", "default"),
+    ("warm_cache_dense_first_flash", False, "dense,saf3r", "flash", "default"),
+    ("warm_cache_dense_first_sparse_flash", False, "dense,saf3r", "default", "flash"),
+)
 
 
 def child(args) -> dict:
@@ -112,6 +121,10 @@ def main(argv=None) -> int:
     parser.add_argument("--child-frames", type=int, help=argparse.SUPPRESS)
     parser.add_argument("--order", default="saf3r,dense", help=argparse.SUPPRESS)
     parser.add_argument("--sdpa", default="default", choices=["default", "flash"], help=argparse.SUPPRESS)
+    names = [p[0] for p in PROCESSES]
+    parser.add_argument("--processes", nargs="+", default=names, choices=names, metavar="NAME",
+                        help="which of the processes to run, in their fixed order (default: all; the later ones "
+                             "find the Triton cache empty unless empty_cache runs first)")
     parser.add_argument("--device", default="cuda", help="cuda, or cpu with --tiny: a smoke test of this script")
     parser.add_argument("--tiny", action="store_true", help="the adapters' tiny random models (CPU tests)")
     args = parser.parse_args(argv)
@@ -124,12 +137,10 @@ def main(argv=None) -> int:
         cache = tempfile.mkdtemp(prefix=f"triton-cache-{model}-")
         env = {**os.environ, "TRITON_CACHE_DIR": cache}
         runs = {}
-        for name, frames, order, sdpa, sparse_sdpa in (
-                ("empty_cache", args.frames[0], "saf3r,dense", "default", "default"),
-                ("warm_cache_new_s", args.frames[1], "saf3r,dense", "default", "default"),
-                ("warm_cache_dense_first", args.frames[1], "dense,saf3r", "default", "default"),
-                ("warm_cache_dense_first_flash", args.frames[1], "dense,saf3r", "flash", "default"),
-                ("warm_cache_dense_first_sparse_flash", args.frames[1], "dense,saf3r", "default", "flash")):
+        for name, first_size, order, sdpa, sparse_sdpa in PROCESSES:
+            if name not in args.processes:
+                continue
+            frames = args.frames[0] if first_size else args.frames[1]
             started = time.perf_counter()
             proc = subprocess.run([sys.executable, __file__, "--model", model, "--child-frames", str(frames),
                                    "--order", order, "--sdpa", sdpa, "--profile", args.profile,

@@ -31,3 +31,18 @@ def test_cold_start_cpu_smoke(tmp_path):
         for label in ("saf3r", "dense"):
             assert run[label]["first"]["host_s"] > 0 and run[label]["first_over_second"] > 0
     assert "compile_overhead_s" in runs
+
+
+def test_cold_start_runs_only_the_processes_named(tmp_path):
+    pytest.importorskip("vggt", reason="the smoke test runs the tiny VGGT")
+    out = tmp_path / "cold.json"
+    proc = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "cold_start.py"), "--out", str(out),
+                           "--models", "vggt", "--frames", "2", "3", "--profile", "uniform:stride,stride=2",
+                           "--device", "cpu", "--tiny",
+                           "--processes", "warm_cache_dense_first_sparse_flash", "empty_cache"],
+                          capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    runs = json.loads(out.read_text())["models"]["vggt"]
+    assert list(k for k in runs if k.startswith(("empty", "warm"))) == [
+        "empty_cache", "warm_cache_dense_first_sparse_flash"]  # the fixed order, not the order named
+    assert runs["warm_cache_dense_first_sparse_flash"]["sparse_sdpa"] == "flash"
