@@ -53,9 +53,10 @@ KINDS = {
     "broadcast_anchor": BroadcastAnchor(),
     "dino-token": DinoTopK(topk=4, source="qk", keep_special=False),
     "dino-token-shared": DinoTopK(topk=4, source="qk", keep_special=False),
+    "dino-token-shared64": DinoTopK(topk=4, source="qk", keep_special=False),
     "dino-block64": DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=False),
 }
-TOKEN_SCHEDULE = {"dino-token-shared": "shared_keys"}
+TOKEN_SCHEDULE = {"dino-token-shared": "shared_keys", "dino-token-shared64": "shared_keys_64"}
 """Kinds timed with another token-mode schedule than the default (``fast.token_schedule``)."""
 ORACLE_ROWS = (48, 16)  # sampled patch and special query rows per check
 
@@ -233,7 +234,7 @@ def dense_rate(bench: Bench, frames: int, gen) -> dict:
 
 def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, inputs: str = "random",
              heads: int | None = None) -> None:
-    from saf3r_kernels import fast, triton_dino
+    from saf3r_kernels import fast
 
     heads = heads or HEADS
     layout = layout_for(frames)
@@ -242,9 +243,10 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
     fn = lookup(spec.kind).fast
     token_mode = isinstance(spec, DinoTopK) and spec.mode == "token"
     row = {"kind": name, "spec": spec.label, "inputs": inputs, "frames": frames, "tokens": layout.num_tokens,
-           "heads": heads, **({"tile": triton_dino.QUERY_TILE} if token_mode else {})}
+           "heads": heads}
     if token_mode:
         row["schedule"] = TOKEN_SCHEDULE.get(name, fast.TOKEN_SCHEDULES[0])
+        row["tile"] = fast.TOKEN_SCHEDULE_TILES[row["schedule"]]
         previous_schedule = os.environ.get("SAF3R_DINO_SCHEDULE")
         os.environ["SAF3R_DINO_SCHEDULE"] = row["schedule"]
     try:
@@ -255,10 +257,10 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
             row["keys_per_query_kept"] = spec.keys_per_patch_query(layout)
             if token_mode and row["schedule"] == "block_diagonal":  # each 16-query tile scores 16x its own keys
                 row["processed_patch_flops"] = (4.0 * layout.num_frames * layout.num_patches * HEAD_DIM * heads
-                                                * triton_dino.QUERY_TILE
+                                                * row["tile"]
                                                 * (spec.keys_per_patch_query(layout)))
             elif token_mode:  # shared keys: a step scores the tile's distinct keys of its frames
-                row["distinct_keys_per_tile_frame"] = distinct_keys_per_tile_frame(local, layout, gen)
+                row["distinct_keys_per_tile_frame"] = distinct_keys_per_tile_frame(local, layout, gen, row["tile"])
             else:
                 row["index_and_lists_s"] = timed(
                     lambda: fast.dino_lists(spec, q, k, KernelContext(layout)), max_reps=3)
@@ -300,15 +302,17 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
     bench.record("kinds", row)
 
 
-def distinct_keys_per_tile_frame(local_index: torch.Tensor, layout: TokenLayout, gen, tiles: int = 256) -> float:
+def distinct_keys_per_tile_frame(local_index: torch.Tensor, layout: TokenLayout, gen, tile: int,
+                                 tiles: int = 256) -> float:
     """Mean number of distinct keys among a query tile's per-frame Top-K lists (out of tile·K), over a sample of
-    tiles and every frame: what the shared-key schedule loads and scores per tile and frame."""
+    ``tiles`` tiles of ``tile`` queries and every frame: what the shared-key schedule loads and scores per tile
+    and frame."""
     from saf3r_kernels import fast
 
-    tile_rows = fast._query_tiles(layout, local_index.device).long()
+    tile_rows = fast._query_tiles(layout, local_index.device, tile).long()
     pick = tile_rows[torch.randperm(tile_rows.shape[0], device=local_index.device, generator=gen)[:tiles]]
-    keys = local_index[0][pick.clamp(min=0)].long()  # [tiles, 16, S, K]
-    keys = torch.where((pick >= 0)[:, :, None, None], keys, -1).transpose(1, 2).flatten(2)  # [tiles, S, 16·K]
+    keys = local_index[0][pick.clamp(min=0)].long()  # [tiles, tile, S, K]
+    keys = torch.where((pick >= 0)[:, :, None, None], keys, -1).transpose(1, 2).flatten(2)  # [tiles, S, tile·K]
     ordered = keys.sort(-1).values
     distinct = (ordered[..., 1:] != ordered[..., :-1]).sum(-1) + 1 - (ordered[..., 0] < 0).long()
     return distinct.double().mean().item()
@@ -519,7 +523,7 @@ def main(argv=None) -> int:
                 kind_row(bench, name, KINDS[name], frames, dense, gen)
                 if isinstance(KINDS[name], DinoTopK):
                     kind_row(bench, name, KINDS[name], frames, dense, gen, inputs="planted")
-            for name in ("dino-token", "dino-token-shared"):
+            for name in ("dino-token", "dino-token-shared", "dino-token-shared64"):
                 if name in kinds:
                     kind_row(bench, name, KINDS[name], frames, dense, gen, heads=1)
         if 500 in sizes:

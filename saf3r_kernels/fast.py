@@ -114,9 +114,10 @@ def _token_tiles(layout: TokenLayout, tile: int, device: torch.device) -> torch.
     return _runs(perm, layout, tile).to(device)
 
 
-def _query_tiles(layout: TokenLayout, device: torch.device) -> torch.Tensor:
-    """int32 :func:`_token_tiles` of :data:`triton_dino.QUERY_TILE` patch queries, for the token-mode kernel."""
-    return _token_tiles(layout, triton_dino.QUERY_TILE, device).to(torch.int32)
+def _query_tiles(layout: TokenLayout, device: torch.device, tile: int | None = None) -> torch.Tensor:
+    """int32 :func:`_token_tiles` of ``tile`` patch queries (default :data:`triton_dino.QUERY_TILE`), for the
+    token-mode kernel."""
+    return _token_tiles(layout, tile or triton_dino.QUERY_TILE, device).to(torch.int32)
 
 
 def _block_lists(layout: TokenLayout, block: int, device: torch.device) -> torch.Tensor:
@@ -235,14 +236,17 @@ def dino_lists(spec: DinoTopK, q, k, ctx: KernelContext):
     return ctx.cached(("fast_dino_lists", *spec.index_key, spec.block), build)
 
 
-TOKEN_SCHEDULES = ("block_diagonal", "shared_keys")
-"""The token-mode kernel's two schedules (:func:`triton_dino.query_attention`): the same attention, equal up to
-the order of summation."""
+TOKEN_SCHEDULE_TILES = {"block_diagonal": 16, "shared_keys": 16, "shared_keys_64": 64}
+"""The token-mode kernel's schedules (:func:`triton_dino.query_attention`) and the query tile each runs: the same
+attention, equal up to the order of summation. ``shared_keys_64`` is ``shared_keys`` on 8×8 tiles: more queries
+share each distinct key it loads, for more masked columns per dot."""
+TOKEN_SCHEDULES = tuple(TOKEN_SCHEDULE_TILES)
 
 
 def token_schedule() -> str:
     """``$SAF3R_DINO_SCHEDULE``, else ``block_diagonal``: the schedule the GPU measurements in BENCHMARKS.md ran.
-    ``shared_keys`` (sort and deduplicate the tile's keys per step) is for measuring against it."""
+    ``shared_keys`` and ``shared_keys_64`` (sort and deduplicate a tile's keys per step) are for measuring against
+    it."""
     schedule = os.environ.get("SAF3R_DINO_SCHEDULE") or TOKEN_SCHEDULES[0]
     if schedule not in TOKEN_SCHEDULES:
         raise ValueError(f"SAF3R_DINO_SCHEDULE={schedule!r}: expected one of {', '.join(TOKEN_SCHEDULES)}")
@@ -262,9 +266,11 @@ def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
     extra = special.to(torch.int32) if spec.keep_special else special.new_empty(0, dtype=torch.int32)
     if spec.mode == "token":
         index = dino_local_index(spec, q, k, ctx)
-        tiles = ctx.keys("query_tiles", lambda: _query_tiles(lay, q.device))
+        schedule = token_schedule()
+        tile = TOKEN_SCHEDULE_TILES[schedule]
+        tiles = ctx.keys(("query_tiles", tile), lambda: _query_tiles(lay, q.device, tile))
         triton_dino.query_attention(q, k, v, out, tiles, index, lay.num_patches, lay.tokens_per_frame,
-                                    lay.special_before, extra, shared_keys=token_schedule() == "shared_keys")
+                                    lay.special_before, extra, shared_keys=schedule != "block_diagonal")
         return out
     tile_rows, start, stop, keys = dino_lists(spec, q, k, ctx)
     triton_dino.tile_attention(q, k, v, out, tile_rows, start, stop, keys, extra)

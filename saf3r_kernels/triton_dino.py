@@ -292,8 +292,9 @@ def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torc
 
     Args:
         q, k, v, out: ``[B, H, N, D]``, last dimension contiguous, D a power of two ≥ 16.
-        tile_rows: ``[num_tiles, QUERY_TILE]`` int32 patch query ids ``frame·P + patch`` (-1 = padding), spatially
-            coherent tiles (``fast._token_tiles``).
+        tile_rows: ``[num_tiles, BM]`` int32 patch query ids ``frame·P + patch`` (-1 = padding), spatially
+            coherent tiles (``fast._token_tiles``); BM = :data:`QUERY_TILE` for the block-diagonal schedule, any
+            power of two ≥ 16 for ``shared_keys`` (the deduplication sorts BM · K candidates per frame).
         index: ``[B, S·P, S, K]`` per-frame Top-K patch ids (0..P-1) inside each key frame, int16 or int32,
             contiguous in its last two dimensions; a query's keys in one frame are distinct.
         num_patches, frame_len, frame_skip: P, tokens per frame, special tokens before a frame's patches: the patch
@@ -305,6 +306,9 @@ def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torc
     num_tiles, bm = tile_rows.shape
     num_frames, topk = index.shape[2], index.shape[3]
     _check_attention_inputs("query_attention", q, k, v, out, tile_rows)
+    if not shared_keys and bm != QUERY_TILE:  # its dot is [tile, tile · 8] wide
+        raise ValueError(f"query_attention: the block-diagonal schedule takes tiles of {QUERY_TILE} queries, "
+                         f"got {bm} (larger tiles: shared_keys)")
     if index.stride(3) != 1 or index.stride(2) != topk:
         raise ValueError("query_attention: index must be contiguous in its last two dimensions")
     if num_patches * num_frames >= 2 ** 31:

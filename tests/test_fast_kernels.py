@@ -140,6 +140,19 @@ def test_sparse_sdpa_choice_picks_the_backends_and_rejects_an_unknown_one(monkey
         attend_module.attend(q, q, q)
 
 
+def test_block_diagonal_schedule_takes_only_its_own_tile_size():
+    pytest.importorskip("triton", reason="Triton kernels need triton (pip install 'saf3r[fast]')")
+    from saf3r_kernels import fast, triton_dino
+
+    layout = LAYOUTS["vggt_like"]
+    q, k, v = _qkv(layout)
+    index = torch.zeros(2, layout.num_frames * layout.num_patches, layout.num_frames, 2, dtype=torch.int16)
+    with pytest.raises(ValueError, match="block-diagonal schedule takes tiles of 16 queries, got 64"):
+        triton_dino.query_attention(q, k, v, torch.zeros_like(v), fast._query_tiles(layout, q.device, 64), index,
+                                    layout.num_patches, layout.tokens_per_frame, layout.special_before,
+                                    torch.empty(0, dtype=torch.int32))
+
+
 def test_token_tiles_are_spatially_coherent():
     from saf3r_kernels import fast
 
@@ -181,10 +194,11 @@ def _with_schedule(schedule, case, *args):
         del os.environ["SAF3R_DINO_SCHEDULE"]
 
 
-def _query_attention_case(layout, dtype, topk, with_extra, shared_keys=False, coherent=False):
+def _query_attention_case(layout, dtype, topk, with_extra, shared_keys=False, coherent=False, tile=None):
     """``(kernel error, same-dtype baseline error)`` against the float64 oracle for token-mode attention over a
     given per-frame index, patch rows only: random distinct keys per query and frame, or (``coherent``) patch p's
-    keys ``p .. p + K - 1`` in every frame, so that neighbouring queries share most of them."""
+    keys ``p .. p + K - 1`` in every frame, so that neighbouring queries share most of them. ``tile``: queries per
+    tile (default the kernel's 16)."""
     from saf3r_kernels import fast, triton_dino
 
     gen = torch.Generator().manual_seed(topk)
@@ -197,7 +211,7 @@ def _query_attention_case(layout, dtype, topk, with_extra, shared_keys=False, co
         index = torch.rand(2, s * p, s, p, generator=gen).argsort(-1)[..., :topk].to(torch.int16).contiguous()
     extra = layout.special_index(torch.device("cpu")) if with_extra else torch.empty(0, dtype=torch.long)
     out = torch.zeros_like(v)
-    triton_dino.query_attention(q, k, v, out, fast._query_tiles(layout, torch.device("cpu")), index, p,
+    triton_dino.query_attention(q, k, v, out, fast._query_tiles(layout, torch.device("cpu"), tile), index, p,
                                 layout.tokens_per_frame, layout.special_before, extra.to(torch.int32),
                                 shared_keys=shared_keys)
     patch = layout.patch_index(torch.device("cpu")).flatten()
@@ -260,6 +274,9 @@ def _interpreter_cases():
             cases.append((f"dino_shared_keys_schedule-{tag}", lambda dtype=dtype: _with_schedule(
                 "shared_keys", _dino_case, DinoTopK(topk=4, source="qk"), LAYOUTS["vggt_like"], dtype), "2x"))
         big = TokenLayout(num_frames=2, grid=(10, 12), special_before=1)  # several query tiles per frame
+        if dtype == torch.float32:  # 8x8 tiles through the dispatch: one full tile and one of 56 per frame
+            cases.append((f"dino_shared_keys_64_schedule-{tag}", lambda dtype=dtype: _with_schedule(
+                "shared_keys_64", _dino_case, DinoTopK(topk=4, source="qk"), big, dtype, 1), "2x"))
         cases.append((f"dino_several_tiles-{tag}",
                       lambda dtype=dtype: _dino_case(DinoTopK(topk=3, source="qk"), big, dtype, heads=1), "2x"))
         for with_extra in (False, True):
@@ -274,6 +291,9 @@ def _interpreter_cases():
             cases.append((name, lambda dtype=dtype, topk=topk, with_extra=with_extra, coherent=coherent:
                           _query_attention_case(LAYOUTS["vggt_like"], dtype, topk, with_extra, shared_keys=True,
                                                 coherent=coherent), "2x"))
+        # 64-query tiles (a padded one: the layout has 24 patches per frame), unshared keys and extra keys.
+        cases.append((f"query_attention_shared64-k3-extra-{tag}", lambda dtype=dtype: _query_attention_case(
+            LAYOUTS["vggt_like"], dtype, 3, True, shared_keys=True, tile=64), "2x"))
         if dtype == torch.float32:
             cases.append(("per_frame_topk_rows-layout", _index_rows_case, 0.0))
         for channels in TOPK_CHANNELS:
