@@ -2,8 +2,8 @@
 
 Why a choice: a patched layer calls SDPA at many shapes (one per kept-key count and head-run width), and PyTorch's
 default cuDNN backend builds an execution plan for every new shape, which a new process pays again at every new S
-(BENCHMARKS.md, cold start). The flash and memory-efficient backends plan nothing per shape. Dense plans (and the
-model's own frame attention) never come here: they keep torch's default.
+(BENCHMARKS.md, cold start). The flash and memory-efficient backends plan nothing per shape. An all-dense layer
+plan (``dispatch.run_layer``) and the model's own frame attention never come here: they keep torch's default.
 """
 from __future__ import annotations
 

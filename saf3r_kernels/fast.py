@@ -261,8 +261,7 @@ def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
     special = ctx.keys("special", lambda: lay.special_index(q.device))
     if special.numel():
         keys = slice(None, None, spec.special_stride)
-        out.index_copy_(2, special, attend(q.index_select(2, special), k[:, :, keys],
-                                                                   v[:, :, keys]))
+        out.index_copy_(2, special, attend(q.index_select(2, special), k[:, :, keys], v[:, :, keys]))
     extra = special.to(torch.int32) if spec.keep_special else special.new_empty(0, dtype=torch.int32)
     if spec.mode == "token":
         index = dino_local_index(spec, q, k, ctx)
