@@ -69,7 +69,8 @@ def profile_config(model, adapter, profile, inputs, kwargs, device, top: int) ->
 
     cuda = device.type == "cuda"
     autocast = torch.autocast(device.type, dtype=torch.bfloat16) if cuda else nullcontext()
-    activities = [ProfilerActivity.CUDA] if cuda else [ProfilerActivity.CPU]
+    # CPU activity too on CUDA: the kernels are recorded under the operators that launch them (only kernels are summed)
+    activities = [ProfilerActivity.CPU, ProfilerActivity.CUDA] if cuda else [ProfilerActivity.CPU]
     handle = saf3r.patch(model, profile, adapter=adapter) if profile is not None else nullcontext()
     with handle, torch.inference_mode(), autocast:
         model(*inputs, **kwargs)  # warm-up at the same S: compiles and plans what the first call does
