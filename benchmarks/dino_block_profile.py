@@ -46,6 +46,7 @@ def main(argv=None) -> int:
     parser.add_argument("out", type=Path, help="the YAML profile to write")
     parser.add_argument("--block", type=int, default=64, help="patch queries per block (default 64)")
     args = parser.parse_args(argv)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
     profile, switched = to_block_mode(load_any(args.source), args.block)
     profile.save(args.out)
     print(f"{args.out}: {switched} DINO Top-K heads in block mode (block {args.block})")

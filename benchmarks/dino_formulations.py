@@ -177,6 +177,7 @@ def main(argv=None) -> int:
     parser.add_argument("--device", default="cpu", help="where the model runs; the formulations run on the CPU")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
     sys.path[:0] = [str(Path(p).resolve()) for p in args.upstream_path]
     results = {"argv": sys.argv[1:], "torch": torch.__version__, "formulations":
                {label: spec.to_dict() for label, spec in FORMULATIONS.items()}, "inputs": {}}

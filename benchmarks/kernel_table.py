@@ -104,6 +104,7 @@ def main(argv=None) -> int:
     parser.add_argument("--device", default="cuda", help="cuda, or cpu with --tiny: a smoke test of this script")
     parser.add_argument("--tiny", action="store_true", help="the adapters' tiny random models (CPU tests)")
     args = parser.parse_args(argv)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
     sys.path[:0] = [str(Path(p).resolve()) for p in args.upstream_path]
     import torch
 
