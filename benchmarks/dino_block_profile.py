@@ -2,7 +2,7 @@
 
 For measuring the formulation ``benchmarks/dino_formulations.py`` found to keep token mode's NMSE (issue 9 item 3)
 end to end, against the profile it came from: run both through ``e2e_bench.py --profile original=IN block=OUT``.
-Takes a saf3r YAML profile or an original-SAF3R JSON one (imported as ``original:NAME`` imports it). Usage::
+Takes what ``load_profile`` takes without a model: a saf3r YAML or original-SAF3R JSON path, a built-in name. Usage::
 
     python benchmarks/dino_block_profile.py .upstream/seed-profiles/da3-giant.json $R/da3-giant-block64.yaml --block 64
 """
@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 from pathlib import Path
 
+from saf3r_adapters.core.loading import load_profile
 from saf3r_adapters.core.profile import Profile
 from saf3r_kernels import DinoTopK
 
@@ -32,22 +32,14 @@ def to_block_mode(profile: Profile, block: int) -> tuple[Profile, int]:
     return dataclasses.replace(profile, layers=layers, provenance=provenance), switched
 
 
-def load_any(path: Path) -> Profile:
-    if path.suffix == ".json":
-        from saf3r_adapters.core.seed_import import import_original
-
-        return import_original(json.loads(path.read_text()), where=str(path))
-    return Profile.load(path)
-
-
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("source", type=Path, help="a saf3r YAML profile or an original-SAF3R JSON one")
+    parser.add_argument("source", help="a saf3r YAML profile or an original-SAF3R JSON one (what load_profile takes)")
     parser.add_argument("out", type=Path, help="the YAML profile to write")
     parser.add_argument("--block", type=int, default=64, help="patch queries per block (default 64)")
     args = parser.parse_args(argv)
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    profile, switched = to_block_mode(load_any(args.source), args.block)
+    profile, switched = to_block_mode(load_profile(args.source), args.block)
     profile.save(args.out)
     print(f"{args.out}: {switched} DINO Top-K heads in block mode (block {args.block})")
     return 0

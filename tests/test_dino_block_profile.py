@@ -5,6 +5,7 @@ from pathlib import Path
 import pytest
 
 import shared_data
+from saf3r_adapters.core.loading import load_profile
 from saf3r_adapters.core.profile import Profile
 from saf3r_kernels import DinoTopK
 
@@ -18,7 +19,7 @@ def test_switches_only_the_token_mode_dino_heads(tmp_path):
         pytest.skip(f"seed profiles not found at {shared_data.SEED_PROFILES}")
     out = tmp_path / "block.yaml"
     assert dino_block_profile.main([str(source), str(out), "--block", "16"]) == 0
-    before, after = dino_block_profile.load_any(source), Profile.load(out)
+    before, after = load_profile(source), Profile.load(out)
     switched = 0
     for heads_before, heads_after in zip(before.layers, after.layers, strict=True):
         for old, new in zip(heads_before, heads_after, strict=True):
