@@ -37,9 +37,9 @@ FORMULATIONS = {
 }
 
 
-def keys_per_patch_query(spec: DinoTopK, q, k, layout: TokenLayout) -> float:
+def keys_per_patch_query(spec: DinoTopK, q, k, ctx: KernelContext) -> float:
     """Mean number of keys a patch query attends under ``spec`` (block mode: its block's union)."""
-    ctx = KernelContext(layout)
+    layout = ctx.layout
     index = reference.dino_index(spec, q, k, ctx)  # [B, S·P, S·K]
     if spec.mode == "token":
         return float(index.shape[-1])
@@ -52,13 +52,13 @@ SQUARE_BLOCKS = (16, 64)
 patches: a study here, not a kernel kind. Neighbouring patches in 2D share more correspondences than a row strip."""
 
 
-def square_block_attention(q, k, v, layout: TokenLayout, block: int) -> tuple[torch.Tensor, float]:
+def square_block_attention(q, k, v, ctx: KernelContext, block: int) -> tuple[torch.Tensor, float]:
     """``(output, keys per patch query)`` of block mode over square blocks of ``block`` patches: every patch query
     attends the union of its block's token-mode lists; special queries attend every key (as ``special_stride=1``)."""
     from saf3r_kernels import fast
 
-    spec = FORMULATIONS["token"]
-    index = reference.dino_index(spec, q, k, KernelContext(layout))  # [B, S·P, S·K] key positions
+    layout = ctx.layout
+    index = reference.dino_index(FORMULATIONS["token"], q, k, ctx)  # [B, S·P, S·K] key positions
     tiles = fast._token_tiles(layout, block, q.device)  # [T, block] patch ids frame·P + patch, -1 = padding
     b, n = q.shape[0], layout.num_tokens
     block_of = torch.empty(layout.num_frames * layout.num_patches, dtype=torch.long)
@@ -93,13 +93,14 @@ def score_layer(q, k, v, layout: TokenLayout) -> dict:
     ``"distinct_keys_per_tile"`` :func:`distinct_keys_per_tile`."""
     dense = torch.nn.functional.scaled_dot_product_attention(q, k, v).double()
     ref = dense.square().sum(dim=(0, 2, 3))
+    ctx = KernelContext(layout)  # one per layer: every formulation reads the same index (one index_key), built once
     scores = {}
     for label, spec in FORMULATIONS.items():
-        out = run_layer(LayerPlan([spec] * q.shape[1]), q, k, v, KernelContext(layout), backend="reference")
+        out = run_layer(LayerPlan([spec] * q.shape[1]), q, k, v, ctx, backend="reference")
         nmse = (out.double() - dense).square().sum(dim=(0, 2, 3)) / ref
-        scores[label] = {"nmse": nmse.tolist(), "keys_per_patch_query": keys_per_patch_query(spec, q, k, layout)}
+        scores[label] = {"nmse": nmse.tolist(), "keys_per_patch_query": keys_per_patch_query(spec, q, k, ctx)}
     for block in SQUARE_BLOCKS:
-        out, keys = square_block_attention(q, k, v, layout, block)
+        out, keys = square_block_attention(q, k, v, ctx, block)
         nmse = (out.double() - dense).square().sum(dim=(0, 2, 3)) / ref
         scores[f"square{block}"] = {"nmse": nmse.tolist(), "keys_per_patch_query": keys}
     scores["distinct_keys_per_tile"] = distinct_keys_per_tile(q, k, layout)

@@ -44,7 +44,7 @@ def test_square_blocks_of_one_patch_are_token_mode():
     layout = TokenLayout(num_frames=3, grid=(4, 6), special_before=2)
     gen = torch.Generator().manual_seed(0)
     q, k, v = (torch.randn(1, 2, layout.num_tokens, 16, generator=gen) for _ in range(3))
-    out, keys = study.square_block_attention(q, k, v, layout, 1)
+    out, keys = study.square_block_attention(q, k, v, KernelContext(layout), 1)
     token = run_layer(LayerPlan([study.FORMULATIONS["token"]] * 2), q, k, v, KernelContext(layout), "reference")
     torch.testing.assert_close(out, token, rtol=1e-5, atol=1e-6)
     assert keys == layout.num_frames * 4
