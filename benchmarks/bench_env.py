@@ -1,4 +1,5 @@
-"""What the benchmarks record about the machine a run measured on (one rule for every script's JSON)."""
+"""What the benchmarks record about the machine a run measured on (one rule for every script's JSON), and the
+random-init model they run."""
 from __future__ import annotations
 
 import platform
@@ -19,3 +20,19 @@ def card(device: torch.device) -> dict:
         triton_version = None
     return {"card": props.name, "memory_bytes": props.total_memory, "cuda": torch.version.cuda,
             "triton": triton_version}
+
+
+TINY_IMAGE_HW = (56, 84)
+"""Input size of the adapters' tiny models in the benchmarks' CPU smoke tests."""
+
+
+def random_model(name: str, device, tiny: bool = False):
+    """``(adapter, model, image_hw)``: the random-init model ``name`` (seed 0; the adapter's tiny model of the same
+    classes with ``tiny``) in eval mode on ``device``, and the image size the benchmarks run it at (the adapter's
+    ``reference_image_hw``; :data:`TINY_IMAGE_HW` for a tiny model)."""
+    import saf3r_adapters as saf3r
+
+    adapter = saf3r.get_registry().adapter_for_model_name(name)
+    torch.manual_seed(0)
+    model = (adapter.tiny().to(device) if tiny else adapter.build(name, "random", device=device)).eval()
+    return adapter, model, TINY_IMAGE_HW if tiny else adapter.reference_image_hw[name]

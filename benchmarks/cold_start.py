@@ -43,8 +43,6 @@ import time
 from contextlib import nullcontext
 from pathlib import Path
 
-TINY_IMAGE_HW = (56, 84)
-
 
 PROCESSES = (  # name, at the first S (else the second), forward order, SDPA backends, $SAF3R_SPARSE_SDPA
     ("empty_cache", True, "saf3r,dense", "default", "default"),
@@ -60,17 +58,15 @@ def child(args) -> dict:
     import torch
 
     import saf3r_adapters as saf3r
+    from bench_env import random_model
     from saf3r_adapters.running.inference import resolve_profile
     from saf3r_kernels.attend import sparse_sdpa_choice
 
     device = torch.device(args.device)
     cuda = device.type == "cuda"
-    adapter = saf3r.get_registry().adapter_for_model_name(args.model)
-    torch.manual_seed(0)
-    model = (adapter.tiny().to(device) if args.tiny else adapter.build(args.model, "random", device=device)).eval()
+    adapter, model, image_hw = random_model(args.model, device, args.tiny)
     adapter.lean_path(model, torch.bfloat16)  # where the model has one, as the e2e benchmark runs it
     profile = resolve_profile(args.profile.format(model=args.model), model, adapter)
-    image_hw = TINY_IMAGE_HW if args.tiny else adapter.reference_image_hw[args.model]
     with torch.device(device):
         inputs, kwargs = adapter.example_inputs(model, args.child_frames, image_hw)
     record = {"model": args.model, "frames": args.child_frames}

@@ -117,14 +117,11 @@ def planted_layers(frames: int, heads: int, layers: int, seed: int):
 
 def model_layers(name: str, frames: int, layers: int, tiny: bool, device):
     """The q, k, v of the first ``layers`` global layers of a random-init ``name`` on random images."""
-    import saf3r_adapters as saf3r
+    from bench_env import random_model
     from saf3r_adapters.core.loading import uniform_profile
     from saf3r_adapters.core.patching import PatchHandle
 
-    adapter = saf3r.get_registry().adapter_for_model_name(name)
-    torch.manual_seed(0)
-    model = (adapter.tiny() if tiny else adapter.build(name, "random", device=device)).to(device).eval()
-    image_hw = (56, 84) if tiny else adapter.reference_image_hw[name]
+    adapter, model, image_hw = random_model(name, device, tiny)
     with torch.device(device):
         inputs, kwargs = adapter.example_inputs(model, frames, image_hw)
     captured = []

@@ -19,11 +19,10 @@ from pathlib import Path
 import torch
 from torch import nn
 
-from bench_env import card  # benchmarks/ is on sys.path: these run as scripts
+from bench_env import TINY_IMAGE_HW, card  # benchmarks/ is on sys.path: these run as scripts
 
 MODELS = ("vggt", "pi3", "da3-giant")
 """Models benchmarked; each runs at its adapter's ``reference_image_hw`` (the model's preprocessing of 4:3 photos)."""
-TINY_IMAGE_HW = (56, 84)
 FULL_FRAMES = (100, 300, 500, 700, 1000)
 QUICK_FRAMES = (100, 300)
 TINY_FRAMES = (2, 3)

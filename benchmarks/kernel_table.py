@@ -22,7 +22,6 @@ import time
 from contextlib import nullcontext
 from pathlib import Path
 
-TINY_IMAGE_HW = (56, 84)
 CATEGORIES = (  # first match wins; matched against the lower-cased kernel (or CPU operator) name
     ("saf3r dino (Triton)", r"_query_attention_kernel|_tile_attention_kernel|_per_frame_topk_kernel"),
     ("compiled (Triton)", r"triton"),
@@ -108,7 +107,7 @@ def main(argv=None) -> int:
     sys.path[:0] = [str(Path(p).resolve()) for p in args.upstream_path]
     import torch
 
-    import saf3r_adapters as saf3r
+    from bench_env import random_model  # benchmarks/ is on sys.path: these run as scripts
     from saf3r_adapters.running.inference import resolve_profile
 
     device = torch.device(args.device)
@@ -117,11 +116,8 @@ def main(argv=None) -> int:
     results = {"argv": sys.argv[1:], "frames": args.frames, "torch": torch.__version__,
                "card": torch.cuda.get_device_name(device) if device.type == "cuda" else "cpu", "models": {}}
     for name in args.models:
-        adapter = saf3r.get_registry().adapter_for_model_name(name)
-        torch.manual_seed(0)
-        model = (adapter.tiny().to(device) if args.tiny else adapter.build(name, "random", device=device)).eval()
+        adapter, model, image_hw = random_model(name, device, args.tiny)
         adapter.lean_path(model, torch.bfloat16)  # where the model has one, as the e2e benchmark runs it
-        image_hw = TINY_IMAGE_HW if args.tiny else adapter.reference_image_hw[name]
         with torch.device(device):
             inputs, kwargs = adapter.example_inputs(model, args.frames, image_hw)
         entry = results["models"][name] = {}

@@ -14,7 +14,7 @@ from saf3r_adapters.cli import main as cli_main
 from saf3r_adapters.core.registry import get_registry
 
 ADAPTERS = sorted(get_registry().adapters)
-TINY_IMAGE_HW = (56, 84)  # the tiny models' input in benchmarks/e2e_bench.py --tiny
+TINY_IMAGE_HW = (56, 84)  # the tiny models' input in the benchmarks' --tiny runs (benchmarks/bench_env.py)
 
 
 def adapter_or_skip(name: str):
