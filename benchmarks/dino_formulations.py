@@ -75,15 +75,13 @@ def square_block_attention(q, k, v, ctx: KernelContext, block: int) -> tuple[tor
     return out, member[0].sum(-1).double()[block_of].mean().item()
 
 
-def distinct_keys_per_tile(q, k, layout: TokenLayout) -> dict:
+def distinct_keys_per_tile(q, k, ctx: KernelContext) -> dict:
     """``{tile: mean distinct keys per (tile, frame)}`` of token mode's lists over query tiles of 16 and 64 (out of
     tile · K): the key rows the deduplicated token-mode schedules (``shared_keys``, ``shared_keys_64``) load."""
-    from saf3r_kernels import indices
-
-    s, p = layout.num_frames, layout.num_patches
-    patch = layout.patch_index(q.device).flatten()
-    local = indices.per_frame_topk(q[:, 0, patch].float(), k[:, 0, patch].float().view(q.shape[0], s, p, -1),
-                                   FORMULATIONS["token"].topk)  # [B, S·P, S, K], the owner head's q·k
+    layout, spec = ctx.layout, FORMULATIONS["token"]
+    index = reference.dino_index(spec, q, k, ctx)  # [B, S·P, S·K] sequence positions, frame by frame
+    frame_start = layout.patch_index(q.device)[:, 0].view(1, 1, -1, 1)
+    local = index.unflatten(2, (layout.num_frames, spec.topk)) - frame_start  # [B, S·P, S, K] patch ids per frame
     return {tile: layer_bench.distinct_keys_per_tile_frame(local, layout, torch.Generator().manual_seed(0), tile)
             for tile in (16, 64)}
 
@@ -103,7 +101,7 @@ def score_layer(q, k, v, layout: TokenLayout) -> dict:
         out, keys = square_block_attention(q, k, v, ctx, block)
         nmse = (out.double() - dense).square().sum(dim=(0, 2, 3)) / ref
         scores[f"square{block}"] = {"nmse": nmse.tolist(), "keys_per_patch_query": keys}
-    scores["distinct_keys_per_tile"] = distinct_keys_per_tile(q, k, layout)
+    scores["distinct_keys_per_tile"] = distinct_keys_per_tile(q, k, ctx)
     return scores
 
 
