@@ -2,9 +2,8 @@
 
 Issue 9 item 3 allows replacing token mode (each patch query attends exactly its own per-frame Top-K keys) by a
 formulation that keeps token mode's NMSE and runs near its ideal. This script gives the first half of that
-comparison, which needs no GPU: per formulation (token mode, and block mode with blocks of 16 and 64 consecutive
-patch queries attending the union of their lists, or of 4×4 and 8×8 square blocks: :data:`SQUARE_BLOCKS`), the
-per-head NMSE ``‖O − O_dense‖² / ‖O_dense‖²`` against dense attention and the mean number of keys a patch query
+comparison, which needs no GPU: per formulation (token mode, and block mode with 4×4 and 8×8 blocks of patch queries
+attending the union of their lists), the per-head NMSE ``‖O − O_dense‖² / ‖O_dense‖²`` against dense attention and the mean number of keys a patch query
 attends (the work a kernel that uses no mask would do); for token mode also the distinct keys a query tile of 16 or
 64 loads per frame (the deduplicated schedules' work). All formulations build their index from the first head's q·k
 (``source="qk"``, K = 4: what the original profiles run), computed with the PyTorch reference kernels in fp32.
@@ -47,34 +46,6 @@ def keys_per_patch_query(spec: DinoTopK, q, k, ctx: KernelContext) -> float:
     return members[0].sum(-1).double()[block_of].mean().item()
 
 
-SQUARE_BLOCKS = (16, 64)
-"""Block mode on square blocks (4×4 and 8×8 patches of a frame, the token kernel's tiles) instead of consecutive
-patches: a study here, not a kernel kind. Neighbouring patches in 2D share more correspondences than a row strip."""
-
-
-def square_block_attention(q, k, v, ctx: KernelContext, block: int) -> tuple[torch.Tensor, float]:
-    """``(output, keys per patch query)`` of block mode over square blocks of ``block`` patches: every patch query
-    attends the union of its block's token-mode lists; special queries attend every key (as ``special_stride=1``)."""
-    from saf3r_kernels import fast
-
-    layout = ctx.layout
-    index = reference.dino_index(FORMULATIONS["token"], q, k, ctx)  # [B, S·P, S·K] key positions
-    tiles = fast._token_tiles(layout, block, q.device)  # [T, block] patch ids frame·P + patch, -1 = padding
-    b, n = q.shape[0], layout.num_tokens
-    block_of = torch.empty(layout.num_frames * layout.num_patches, dtype=torch.long)
-    rows, cols = (tiles >= 0).nonzero(as_tuple=True)
-    block_of[tiles[rows, cols]] = rows
-    member = torch.zeros(b, tiles.shape[0] * n, dtype=torch.bool)
-    member.scatter_(1, (block_of.view(1, -1, 1) * n + index).view(b, -1), True)
-    member = member.view(b, tiles.shape[0], n)
-    out = torch.nn.functional.scaled_dot_product_attention(q, k, v)  # special rows: every key
-    patch = layout.patch_index(q.device).flatten()
-    for start in range(0, patch.numel(), reference.QUERY_CHUNK):
-        chunk = slice(start, start + reference.QUERY_CHUNK)
-        out[:, :, patch[chunk]] = reference._masked_attention(q[:, :, patch[chunk]], k, v, member[:, block_of[chunk]])
-    return out, member[0].sum(-1).double()[block_of].mean().item()
-
-
 def distinct_keys_per_tile(q, k, ctx: KernelContext) -> dict:
     """``{tile: mean distinct keys per (tile, frame)}`` of token mode's lists over query tiles of 16 and 64 (out of
     tile · K): the key rows the deduplicated token-mode schedules (``shared_keys``, ``shared_keys_64``) load."""
@@ -97,10 +68,6 @@ def score_layer(q, k, v, layout: TokenLayout) -> dict:
         out = run_layer(LayerPlan([spec] * q.shape[1]), q, k, v, ctx, backend="reference")
         nmse = (out.double() - dense).square().sum(dim=(0, 2, 3)) / ref
         scores[label] = {"nmse": nmse.tolist(), "keys_per_patch_query": keys_per_patch_query(spec, q, k, ctx)}
-    for block in SQUARE_BLOCKS:
-        out, keys = square_block_attention(q, k, v, ctx, block)
-        nmse = (out.double() - dense).square().sum(dim=(0, 2, 3)) / ref
-        scores[f"square{block}"] = {"nmse": nmse.tolist(), "keys_per_patch_query": keys}
     scores["distinct_keys_per_tile"] = distinct_keys_per_tile(q, k, ctx)
     return scores
 
@@ -144,7 +111,7 @@ def model_layers(name: str, frames: int, layers: int, tiny: bool, device):
 
 def summarize(per_layer: list[dict]) -> dict:
     out = {}
-    for label in [*FORMULATIONS, *(f"square{block}" for block in SQUARE_BLOCKS)]:
+    for label in FORMULATIONS:
         nmse = torch.tensor([h for layer in per_layer for h in layer[label]["nmse"]], dtype=torch.float64)
         keys = [layer[label]["keys_per_patch_query"] for layer in per_layer]
         out[label] = {"nmse_mean": nmse.mean().item(), "nmse_median": nmse.median().item(),

@@ -17,7 +17,6 @@ Everything but ``dino_topk`` is plain PyTorch and runs on any device (tests call
 """
 from __future__ import annotations
 
-import math
 import os
 
 import torch
@@ -101,40 +100,10 @@ def broadcast_anchor(spec: BroadcastAnchor, q, k, v, ctx: KernelContext):
 
 
 # ---- dino_topk ---------------------------------------------------------------------------------------------------
-def _token_tiles(layout: TokenLayout, tile: int, device: torch.device) -> torch.Tensor:
-    """``[S·ceil(P/tile), tile]`` patch ids (``frame·P + patch``, -1 = padding) of spatially coherent tiles: each
-    frame's patches in raster order of th×tw sub-blocks (th·tw = tile: 4×4 for 16, 8×8 for 64), cut into runs of
-    ``tile``."""
-    rows, cols = layout.grid
-    th = 2 ** (int(math.log2(tile)) // 2)
-    tw = tile // th
-    r, c = torch.arange(rows).repeat_interleave(cols), torch.arange(cols).repeat(rows)
-    order = ((r // th) * -(-cols // tw) + c // tw) * tile + (r % th) * tw + c % tw
-    perm = order.argsort()  # the keys are distinct, so the order is fully determined
-    return _runs(perm, layout, tile).to(device)
-
-
 def _query_tiles(layout: TokenLayout, device: torch.device, tile: int | None = None) -> torch.Tensor:
-    """int32 :func:`_token_tiles` of ``tile`` patch queries (default :data:`triton_dino.QUERY_TILE`), for the
-    token-mode kernel."""
-    return _token_tiles(layout, tile or triton_dino.QUERY_TILE, device).to(torch.int32)
-
-
-def _block_lists(layout: TokenLayout, block: int, device: torch.device) -> torch.Tensor:
-    """``[S·ceil(P/block), block]`` patch ids of the ``block``-wise mode's blocks (consecutive patches)."""
-    return _runs(torch.arange(layout.num_patches), layout, block).to(device)
-
-
-def _runs(perm: torch.Tensor, layout: TokenLayout, run: int) -> torch.Tensor:
-    """Cut every frame's patches, in order ``perm``, into runs of ``run`` patch ids (the last one -1 padded),
-    frame-major."""
-    s, p = layout.num_frames, layout.num_patches
-    per_frame = -(-p // run)
-    padded = torch.full((per_frame * run,), -1, dtype=torch.long)
-    padded[:p] = perm
-    local = padded.view(per_frame, run)
-    ids = torch.where(local >= 0, local[None] + (torch.arange(s) * p).view(s, 1, 1), local[None])
-    return ids.view(s * per_frame, run)
+    """int32 :meth:`TokenLayout.patch_groups` of ``tile`` patch queries (default :data:`triton_dino.QUERY_TILE`),
+    for the token-mode kernel."""
+    return layout.patch_groups(tile or triton_dino.QUERY_TILE, device).to(torch.int32)
 
 
 def _block_tiles(block: int) -> tuple[int, int]:
@@ -224,7 +193,7 @@ def dino_lists(spec: DinoTopK, q, k, ctx: KernelContext):
     def build():
         local_index = dino_local_index(spec, q, k, ctx)
         block = min(spec.block, lay.num_patches)  # a block never spans frames
-        members = _block_lists(lay, block, q.device)  # built once: the lists are cached per input
+        members = lay.patch_groups(block, q.device)  # built once: the lists are cached per input
         height, pieces = _block_tiles(block)
         tiles = torch.nn.functional.pad(members, (0, height * pieces - block), value=-1).view(-1, height)
         tile_list = torch.arange(members.shape[0], device=q.device).repeat_interleave(pieces)

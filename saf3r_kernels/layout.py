@@ -11,6 +11,7 @@ view to position 0).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -86,6 +87,27 @@ class TokenLayout:
         mask = torch.zeros(self.num_tokens, dtype=torch.bool)
         mask[self._patch_index.flatten()] = True
         return mask.to(device)
+
+    def patch_groups(self, size: int, device=None) -> torch.Tensor:
+        """``[S·ceil(P/size), size]`` patch numbers (``frame·P + patch``, -1 = padding) of spatially compact groups
+        of ``size`` patches of one frame, frame-major: each frame's patches in raster order of th×tw tiles
+        (th = 2**(floor(log2 size) // 2), tw = size // th: 4×4 for 16, 8×8 for 64, 1×2 for 2), cut into runs of
+        ``size``. Block-mode DINO Top-K shares key lists within these groups and the token-mode kernel tiles its
+        queries by them: neighbours in 2D share more correspondences than a strip of one row."""
+        if size < 1:
+            raise ValueError(f"TokenLayout.patch_groups: size must be >= 1, got {size}")
+        rows, cols = self.grid
+        th = 2 ** (int(math.log2(size)) // 2)
+        tw = size // th
+        r, c = torch.arange(rows).repeat_interleave(cols), torch.arange(cols).repeat(rows)
+        order = ((r // th) * -(-cols // tw) + c // tw) * size + (r % th) * tw + c % tw
+        s, p = self.num_frames, self.num_patches
+        per_frame = -(-p // size)
+        padded = torch.full((per_frame * size,), -1, dtype=torch.long)
+        padded[:p] = order.argsort()  # the keys are distinct, so the order is fully determined
+        local = padded.view(per_frame, size)
+        ids = torch.where(local >= 0, local[None] + (torch.arange(s) * p).view(s, 1, 1), local[None])
+        return ids.view(s * per_frame, size).to(device)
 
     @cached_property
     def _patch_index(self) -> torch.Tensor:

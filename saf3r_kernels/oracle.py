@@ -77,7 +77,7 @@ def allowed_keys(spec: KernelSpec, layout: TokenLayout, q: torch.Tensor, k: torc
         b = local_index.shape[0]
         kept = torch.zeros(b, rows.numel(), n, dtype=torch.bool, device=device)
         frame_patch0 = torch.arange(s, device=device) * layout.tokens_per_frame + layout.special_before
-        block = min(spec.block, p)
+        groups = layout.patch_groups(min(spec.block, p), device)
         for i, row in enumerate(rows.tolist()):
             if slot[row] < 0:  # special-token query: every special_stride-th key
                 kept[:, i] = keys % spec.special_stride == 0
@@ -85,9 +85,9 @@ def allowed_keys(spec: KernelSpec, layout: TokenLayout, q: torch.Tensor, k: torc
             query = int(frame[row]) * p + int(slot[row])  # patch-query number, frame-major
             if spec.mode == "token":
                 members = torch.tensor([query], device=device)
-            else:  # `block` consecutive patches of one frame, blocks starting at the frame's first patch
-                first = query - int(slot[row]) % block
-                members = torch.arange(first, min(first + block, (query // p + 1) * p), device=device)
+            else:  # the query's group of `block` patches (TokenLayout.patch_groups)
+                members = groups[(groups == query).any(dim=1)].flatten()
+                members = members[members >= 0]
             positions = local_index[:, members].long() + frame_patch0.view(1, 1, s, 1)  # [B, m, S, K]
             kept[:, i].scatter_(1, positions.flatten(1), True)
             if spec.keep_special:

@@ -93,16 +93,17 @@ def dino_index(spec: DinoTopK, q, k, ctx: KernelContext) -> torch.Tensor:
 
 
 def block_members(key_index: torch.Tensor, layout, block: int) -> tuple[torch.Tensor, torch.Tensor]:
-    """Block-wise key sets: ``(members [B, num_blocks, N] bool, block_of_query [S·P])``; a block is ``block``
-    consecutive patches of one frame and its key set is the union of its queries' key lists."""
-    b, _, l = key_index.shape
-    s, p, n = layout.num_frames, layout.num_patches, layout.num_tokens
-    tile = torch.arange(s * p, device=key_index.device) // p * (-(-p // block)) + torch.arange(
-        s * p, device=key_index.device) % p // block  # global tile id of every patch query
-    num_tiles = int(tile[-1]) + 1
-    member = torch.zeros(b, num_tiles * n, dtype=torch.bool, device=key_index.device)
+    """Block-wise key sets: ``(members [B, num_blocks, N] bool, block_of_query [S·P])``; a block is one of the
+    frame's :meth:`~saf3r_kernels.layout.TokenLayout.patch_groups` of ``block`` patches and its key set is the
+    union of its queries' key lists."""
+    b, n = key_index.shape[0], layout.num_tokens
+    groups = layout.patch_groups(block, key_index.device)
+    rows, cols = (groups >= 0).nonzero(as_tuple=True)
+    tile = torch.empty(layout.num_frames * layout.num_patches, dtype=torch.long, device=key_index.device)
+    tile[groups[rows, cols]] = rows  # block of every patch query
+    member = torch.zeros(b, groups.shape[0] * n, dtype=torch.bool, device=key_index.device)
     member.scatter_(1, (tile.view(1, -1, 1) * n + key_index).view(b, -1), True)
-    return member.view(b, num_tiles, n), tile
+    return member.view(b, groups.shape[0], n), tile
 
 
 def _masked_attention(q_rows, k, v, allowed):

@@ -236,7 +236,9 @@ class DinoTopK(KernelSpec):
     Similarity comes from ``source``: ``"dino"`` (cosine of the adapter's DINO patch features, computed once per
     input and shared by every such head) or ``"qk"`` (the first ``dino_topk`` head's own q·k, per frame, shared by
     the later heads — what the original SAF3R code runs by default). ``mode="token"`` is exact per query;
-    ``mode="block"`` lets ``block`` consecutive patch queries of a frame share the union of their key lists.
+    ``mode="block"`` lets ``block`` patch queries of a frame share the union of their key lists: a spatial tile
+    (:meth:`~saf3r_kernels.layout.TokenLayout.patch_groups`: 4×4 patches for 16, 8×8 for 64), since neighbours in 2D
+    share more correspondences than a strip of one row (before 2026-12-16, ``block`` consecutive patches).
     Special-token queries attend every ``special_stride``-th key (1 = dense); patch queries also attend every
     special token if ``keep_special``.
     """

@@ -293,7 +293,7 @@ def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torc
     Args:
         q, k, v, out: ``[B, H, N, D]``, last dimension contiguous, D a power of two ≥ 16.
         tile_rows: ``[num_tiles, BM]`` int32 patch query ids ``frame·P + patch`` (-1 = padding), spatially
-            coherent tiles (``fast._token_tiles``); BM = :data:`QUERY_TILE` for the block-diagonal schedule, any
+            coherent tiles (``TokenLayout.patch_groups``); BM = :data:`QUERY_TILE` for the block-diagonal schedule, any
             power of two ≥ 16 for ``shared_keys`` (the deduplication sorts BM · K candidates per frame).
         index: ``[B, S·P, S, K]`` per-frame Top-K patch ids (0..P-1) inside each key frame, int16 or int32,
             contiguous in its last two dimensions; a query's keys in one frame are distinct.

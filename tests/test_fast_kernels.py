@@ -94,17 +94,15 @@ def test_union_lists_block_mode_matches_reference_membership(block):
     local = torch.stack([torch.randperm(p)[:topk] for _ in range(b * s * p * s)]).view(b, s * p, s, topk)
     global_index = (local + layout.patch_index()[:, 0].view(1, 1, s, 1)).flatten(2)
     block = min(block, p)
-    members, _ = reference.block_members(global_index, layout, block)
-    lists = fast._block_lists(layout, block, torch.device("cpu"))
+    members, block_of = reference.block_members(global_index, layout, block)
+    lists = layout.patch_groups(block)
     start, stop, keys = fast.union_lists(local, lists, layout)
     assert members.shape[1] == lists.shape[0]
-    first = lists[:, 0]  # the reference numbers blocks frame-major
-    reference_block = first // p * -(-p // block) + first % p // block
-    assert sorted(reference_block.tolist()) == list(range(lists.shape[0]))
+    assert torch.equal(block_of[lists[:, 0]], torch.arange(lists.shape[0]))  # one numbering of the blocks
     for batch in range(b):
         for g in range(lists.shape[0]):
             listed = keys[start[batch, g]:stop[batch, g]].long()
-            assert torch.equal(listed, members[batch, reference_block[g]].nonzero().flatten())
+            assert torch.equal(listed, members[batch, g].nonzero().flatten())
 
 
 def test_an_unknown_token_schedule_is_one_clear_error(monkeypatch):
@@ -151,16 +149,6 @@ def test_block_diagonal_schedule_takes_only_its_own_tile_size():
         triton_dino.query_attention(q, k, v, torch.zeros_like(v), fast._query_tiles(layout, q.device, 64), index,
                                     layout.num_patches, layout.tokens_per_frame, layout.special_before,
                                     torch.empty(0, dtype=torch.int32))
-
-
-def test_token_tiles_are_spatially_coherent():
-    from saf3r_kernels import fast
-
-    layout = TokenLayout(num_frames=1, grid=(16, 16))
-    tiles = fast._token_tiles(layout, 64, torch.device("cpu"))
-    rows, cols = tiles // 16, tiles % 16
-    assert tiles.shape == (4, 64)
-    assert (rows.amax(1) - rows.amin(1) == 7).all() and (cols.amax(1) - cols.amin(1) == 7).all()
 
 
 # ---- Triton kernels under the interpreter (child process) -------------------------------------------------------

@@ -135,9 +135,23 @@ def allowed_pairs(spec, lay: TokenLayout, q, k, dino) -> tuple[torch.Tensor, flo
     raise TypeError(f"{spec.kind} is not a masked attention")
 
 
+def spatial_group(grid: tuple[int, int], block: int) -> torch.Tensor:
+    """``[P]`` block of every patch of a frame: patches read tile by tile (th × tw tiles in raster order, each tile
+    row by row; th = 2**(floor(log2 block) // 2), tw = block // th), and every ``block`` consecutive in that reading
+    form one block."""
+    rows, cols = grid
+    th = 2 ** (int(math.log2(block)) // 2)
+    tw = block // th
+    reading = sorted(range(rows * cols), key=lambda i: (i // cols // th, i % cols // tw, i // cols % th, i % cols % tw))
+    group = torch.empty(rows * cols, dtype=torch.long)
+    for rank, patch in enumerate(reading):
+        group[patch] = rank // block
+    return group
+
+
 def dino_allowed(spec: DinoTopK, lay: TokenLayout, q, k, dino) -> tuple[torch.Tensor, float]:
     """Each patch query attends, in every frame, the ``topk`` patches most similar to it (cosine of DINO features,
-    or the first head's q·k); in block mode the union over its block of ``block`` consecutive patches of one frame;
+    or the first head's q·k); in block mode the union over its block (:func:`spatial_group`) of one frame;
     plus every special token if ``keep_special``. Special / global queries attend keys 0, s, 2s, ... (s =
     ``special_stride``)."""
     b, h, n, _ = q.shape
@@ -152,7 +166,7 @@ def dino_allowed(spec: DinoTopK, lay: TokenLayout, q, k, dino) -> tuple[torch.Te
     chosen, margin = topk_choice(sim.view(b, s * p, s, p), spec.topk)  # per query and key frame
     chosen = chosen.view(b, s * p, s * p)
     if spec.mode == "block":
-        tile = frame[patch_pos] * n + patch[patch_pos] // spec.block
+        tile = frame[patch_pos] * n + spatial_group(lay.grid, min(spec.block, p))[patch[patch_pos]]
         same_tile = tile[:, None] == tile[None, :]  # [S·P, S·P]
         chosen = (same_tile[None, :, :, None] & chosen[:, None, :, :]).any(dim=2)
     mask = torch.zeros(b, n, n, dtype=torch.bool)
@@ -257,6 +271,16 @@ def test_dino_qk_index_comes_from_the_first_head():
     own_allowed, _ = allowed_pairs(spec, lay, q[:, 1:].contiguous(), k[:, 1:].contiguous(), dino)
     own = attend_float64(q[:, 1:], k[:, 1:], v[:, 1:], own_allowed)
     assert (out[:, 1:].double() - own).abs().max() > 1e-2
+
+
+@pytest.mark.parametrize("source", ["dino", "qk"])
+def test_dino_blocks_of_one_patch_are_token_mode(source):
+    """A block of one patch is its own query: its union is its own list, so block mode gives token mode's output."""
+    batch, lay = LAYOUTS["vggt-S5-B2-anchor4"]
+    q, k, v, dino = random_inputs(batch, lay, torch.float32, 0)
+    token, block = (run_layer(LayerPlan([DinoTopK(topk=2, source=source, mode=mode, block=1)] * NUM_HEADS), q, k, v,
+                              KernelContext(lay, dino), backend="reference") for mode in ("token", "block"))
+    torch.testing.assert_close(block, token, rtol=0, atol=0)
 
 
 def test_dino_source_without_features_fails_loudly():

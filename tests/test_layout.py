@@ -65,3 +65,29 @@ def test_grid_is_normalised_and_hashable():
 def test_invalid_layouts(kwargs, message):
     with pytest.raises(ValueError, match=message):
         TokenLayout(**kwargs)
+
+
+@pytest.mark.parametrize("size, tile_hw", [(64, (8, 8)), (16, (4, 4)), (32, (4, 8)), (2, (1, 2))])
+def test_patch_groups_are_spatial_tiles_of_one_frame(size, tile_hw):
+    layout = TokenLayout(num_frames=2, grid=(16, 16))
+    groups = layout.patch_groups(size)
+    assert groups.shape == (2 * 256 // size, size)
+    frame, patch = groups // 256, groups % 256
+    rows, cols = patch // 16, patch % 16
+    assert (frame.amax(1) == frame.amin(1)).all()
+    assert (rows.amax(1) - rows.amin(1) == tile_hw[0] - 1).all()
+    assert (cols.amax(1) - cols.amin(1) == tile_hw[1] - 1).all()
+    assert torch.equal(groups.flatten().sort().values, torch.arange(512))  # every patch in exactly one group
+
+
+def test_patch_groups_pad_the_last_group_of_each_frame():
+    layout = TokenLayout(num_frames=3, grid=(5, 7))  # 35 patches: a ragged grid for 4×4 tiles
+    groups = layout.patch_groups(16)
+    assert groups.shape == (9, 16)
+    assert ((groups == -1).sum(1) == torch.tensor([0, 0, 13] * 3)).all()
+    kept = groups[groups >= 0]
+    assert torch.equal(kept.sort().values, torch.arange(105))
+    frame = torch.where(groups >= 0, groups // 35, torch.arange(3).repeat_interleave(3).view(9, 1))
+    assert (frame.view(3, 3, 16) == torch.arange(3).view(3, 1, 1)).all()  # frame-major
+    with pytest.raises(ValueError, match="size must be >= 1, got 0"):
+        layout.patch_groups(0)
