@@ -55,9 +55,13 @@ KINDS = {
     "dino-token-shared": DinoTopK(topk=4, source="qk", keep_special=False),
     "dino-token-shared64": DinoTopK(topk=4, source="qk", keep_special=False),
     "dino-block64": DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=False),
+    "dino-block64-lists": DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=False),
 }
 TOKEN_SCHEDULE = {"dino-token-shared": "shared_keys", "dino-token-shared64": "shared_keys_64"}
 """Kinds timed with another token-mode schedule than the default (``fast.token_schedule``)."""
+BLOCK_LISTS = {"dino-block64-lists"}
+"""Block-mode kinds timed on the union-list kernel (``triton_dino.tile_attention``) although their block size runs
+the union schedule (``fast.UNION_TILES``): the two block-mode kernels side by side."""
 ORACLE_ROWS = (48, 16)  # sampled patch and special query rows per check
 
 
@@ -242,8 +246,15 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
     ctx = KernelContext(layout)
     fn = lookup(spec.kind).fast
     token_mode = isinstance(spec, DinoTopK) and spec.mode == "token"
+    block_mode = isinstance(spec, DinoTopK) and spec.mode == "block"
     row = {"kind": name, "spec": spec.label, "inputs": inputs, "frames": frames, "tokens": layout.num_tokens,
            "heads": heads}
+    union_tiles = fast.UNION_TILES
+    if block_mode:
+        block = min(spec.block, layout.num_patches)
+        row["schedule"] = "union" if block in union_tiles and name not in BLOCK_LISTS else "lists"
+        if row["schedule"] == "lists":
+            fast.UNION_TILES = ()  # this row's kernel; restored below
     if token_mode:
         row["schedule"] = TOKEN_SCHEDULE.get(name, fast.TOKEN_SCHEDULES[0])
         row["tile"] = fast.TOKEN_SCHEDULE_TILES[row["schedule"]]
@@ -261,6 +272,11 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
                                                 * (spec.keys_per_patch_query(layout)))
             elif token_mode:  # shared keys: a step scores the tile's distinct keys of its frames
                 row["distinct_keys_per_tile_frame"] = distinct_keys_per_tile_frame(local, layout, gen, row["tile"])
+            elif row["schedule"] == "union":  # every query of a block scores the block's distinct keys
+                distinct = distinct_keys_per_tile_frame(local, layout, gen, block)
+                row["distinct_keys_per_tile_frame"] = distinct
+                row["processed_patch_flops"] = (4.0 * layout.num_frames * layout.num_patches * HEAD_DIM * heads
+                                                * layout.num_frames * distinct)
             else:
                 row["index_and_lists_s"] = timed(
                     lambda: fast.dino_lists(spec, q, k, KernelContext(layout)), max_reps=3)
@@ -284,6 +300,7 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
         bench.record("kinds", row)
         return
     finally:  # the schedule is this row's: later rows and the profile section run under the caller's
+        fast.UNION_TILES = union_tiles
         if token_mode:
             if previous_schedule is None:
                 os.environ.pop("SAF3R_DINO_SCHEDULE", None)

@@ -222,9 +222,16 @@ def token_schedule() -> str:
     return schedule
 
 
+UNION_TILES = (16, 32, 64, 128)
+"""Block sizes (after clamping to a frame) that block mode runs as :func:`triton_dino.query_attention`'s ``union``
+schedule: each block is one query tile, whose distinct keys it finds per frame from the index, so no union lists are
+built or stored. Other sizes (not a power of two in 16..128) build the lists (:func:`dino_lists`)."""
+
+
 def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
     """Token mode: :func:`triton_dino.query_attention` straight from the per-frame index (exact per query, no
-    memory beyond the index). Block mode: :func:`triton_dino.tile_attention` over each block's union list."""
+    memory beyond the index). Block mode: the same kernel's ``union`` schedule for blocks of :data:`UNION_TILES`,
+    else :func:`triton_dino.tile_attention` over each block's union list."""
     lay = ctx.layout
     out = torch.empty_like(v)
     special = ctx.keys("special", lambda: lay.special_index(q.device))
@@ -239,6 +246,12 @@ def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
         tiles = ctx.keys(("query_tiles", tile), lambda: _query_tiles(lay, q.device, tile))
         triton_dino.query_attention(q, k, v, out, tiles, index, lay.num_patches, lay.tokens_per_frame,
                                     lay.special_before, extra, shared_keys=schedule != "block_diagonal")
+        return out
+    block = min(spec.block, lay.num_patches)
+    if block in UNION_TILES:
+        tiles = ctx.keys(("query_tiles", block), lambda: _query_tiles(lay, q.device, block))
+        triton_dino.query_attention(q, k, v, out, tiles, dino_local_index(spec, q, k, ctx), lay.num_patches,
+                                    lay.tokens_per_frame, lay.special_before, extra, shared_keys=True, union=True)
         return out
     tile_rows, start, stop, keys = dino_lists(spec, q, k, ctx)
     triton_dino.tile_attention(q, k, v, out, tile_rows, start, stop, keys, extra)

@@ -196,11 +196,12 @@ _NO_KEY = tl.constexpr(2147483647)
 def _shared_keys_step(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, Index, b, stride_ib,
                       stride_iq, patch, row_ok, f0, num_frames, P, topk, frame_len, frame_skip, offs_d, qk_scale,
                       BM: tl.constexpr, KP: tl.constexpr, FRAMES: tl.constexpr, BN: tl.constexpr,
-                      DOT_PRECISION: tl.constexpr):
+                      UNION: tl.constexpr, DOT_PRECISION: tl.constexpr):
     """Deduplicated step over frames ``f0 .. f0 + FRAMES``: the tile's candidate keys (every query's own Top-K in
     those frames) are sorted, duplicates dropped and the distinct ones packed first, then attended ``BN`` at a
     time, each query masked to its own keys. Neighbouring queries share most keys, so far fewer than
-    ``BM·FRAMES·K`` keys are loaded and scored; every query still attends exactly its own keys, once each."""
+    ``BM·FRAMES·K`` keys are loaded and scored; every query still attends exactly its own keys, once each.
+    ``UNION``: every query of the tile attends all its distinct keys (block mode), so no ownership mask is built."""
     offs_w = tl.arange(0, FRAMES * KP)
     frame = f0 + offs_w // KP
     slot = offs_w % KP
@@ -219,10 +220,14 @@ def _shared_keys_step(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_
         key = tl.sum(tl.where(chunk_row[:, None] == c, chunks, 0), 0)  # [BN] row c of the packed ids
         key_ok = key != _NO_KEY
         key = tl.where(key_ok, key, 0)
-        own = tl.max((ids[:, :, None] == key[None, None, :]).to(tl.int32), 1) > 0  # [BM, BN] query owns key
+        if UNION:
+            allowed = row_ok[:, None] & key_ok[None, :]
+        else:
+            own = tl.max((ids[:, :, None] == key[None, None, :]).to(tl.int32), 1) > 0  # [BM, BN] query owns key
+            allowed = own & key_ok[None, :]
         kpos = (key // P).to(tl.int64) * frame_len + frame_skip + (key % P)
         acc, m_i, l_i = _attend_chunk(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, kpos, key_ok,
-                                      own & key_ok[None, :], offs_d, qk_scale, DOT_PRECISION)
+                                      allowed, offs_d, qk_scale, DOT_PRECISION)
     return acc, m_i, l_i
 
 
@@ -233,7 +238,7 @@ def _query_attention_kernel(
     stride_vb, stride_vh, stride_vn, stride_ob, stride_oh, stride_on, stride_ib, stride_iq,
     TileRows, Extra, num_extra, H, P, frame_len, frame_skip, num_frames, topk, qk_scale,
     D: tl.constexpr, BM: tl.constexpr, J: tl.constexpr, BN: tl.constexpr, SHARED: tl.constexpr,
-    KP: tl.constexpr, FRAMES: tl.constexpr, DOT_PRECISION: tl.constexpr,
+    UNION: tl.constexpr, KP: tl.constexpr, FRAMES: tl.constexpr, DOT_PRECISION: tl.constexpr,
 ):
     tile = tl.program_id(0)  # fastest: the programs in flight are neighbouring tiles of one head, sharing keys
     bh = tl.program_id(1)
@@ -253,7 +258,7 @@ def _query_attention_kernel(
         for f0 in range(0, num_frames, FRAMES):
             acc, m_i, l_i = _shared_keys_step(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_vn, Index,
                                               b, stride_ib, stride_iq, patch, row_ok, f0, num_frames, P, topk,
-                                              frame_len, frame_skip, offs_d, qk_scale, BM, KP, FRAMES, BN,
+                                              frame_len, frame_skip, offs_d, qk_scale, BM, KP, FRAMES, BN, UNION,
                                               DOT_PRECISION)
     else:
         offs_n = tl.arange(0, BN)
@@ -276,13 +281,16 @@ SHARED_KEY_COLUMNS = 128
 a power of two): 2 frames at K = 4."""
 SHARED_KEY_BLOCK = 32
 """Distinct keys one deduplicated step attends at a time (the ``tl.dot`` width)."""
+UNION_KEY_BLOCK = 64
+"""The same for ``union`` (block mode): it builds no ownership mask, whose cost grows with the width."""
 
 
 def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torch.Tensor, tile_rows: torch.Tensor,
                     index: torch.Tensor, num_patches: int, frame_len: int, frame_skip: int,
-                    extra: torch.Tensor, shared_keys: bool = False) -> None:
+                    extra: torch.Tensor, shared_keys: bool = False, union: bool = False) -> None:
     """Token-mode ``dino_topk``: write into ``out`` the attention of every patch query over its own per-frame
-    Top-K keys (and ``extra``); other rows of ``out`` are left untouched.
+    Top-K keys (and ``extra``); other rows of ``out`` are left untouched. With ``union``, block mode instead: every
+    query attends the union of its tile's lists (the tile is the block).
 
     Two schedules of the same attention. Block diagonal (default): each step scores 8 keys of every tile query
     in one ``[16, 128]`` dot masked to each query's own columns (15/16 of the dot is masked). ``shared_keys``:
@@ -301,11 +309,14 @@ def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torc
             p of frame f is sequence position ``f·frame_len + frame_skip + p``.
         extra: ``[E]`` int32 keys every patch query also attends (may be empty).
         shared_keys: use the deduplicated schedule.
+        union: every query attends its tile's whole union (block mode over the tiles; needs ``shared_keys``).
     """
     b, h, n, d = q.shape
     num_tiles, bm = tile_rows.shape
     num_frames, topk = index.shape[2], index.shape[3]
     _check_attention_inputs("query_attention", q, k, v, out, tile_rows)
+    if union and not shared_keys:
+        raise ValueError("query_attention: union (block mode) runs on the shared_keys schedule")
     if not shared_keys and bm != QUERY_TILE:  # its dot is [tile, tile · 8] wide
         raise ValueError(f"query_attention: the block-diagonal schedule takes tiles of {QUERY_TILE} queries, "
                          f"got {bm} (larger tiles: shared_keys)")
@@ -317,7 +328,7 @@ def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torc
         return
     key_slots = triton.next_power_of_2(topk)
     frames = max(1, SHARED_KEY_COLUMNS // (bm * key_slots))
-    block = SHARED_KEY_BLOCK if shared_keys else bm * QUERY_KEYS_PER_STEP
+    block = (UNION_KEY_BLOCK if union else SHARED_KEY_BLOCK) if shared_keys else bm * QUERY_KEYS_PER_STEP
     extra_ptr = extra if extra.numel() else tile_rows  # any valid pointer; never read when num_extra == 0
     _query_attention_kernel[(num_tiles, b * h)](
         q, k, v, out, index,
@@ -326,7 +337,7 @@ def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torc
         index.stride(0), index.stride(1),
         tile_rows, extra_ptr, extra.numel(), h, num_patches, frame_len, frame_skip, num_frames, topk,
         LOG2E / math.sqrt(d),
-        D=d, BM=bm, J=QUERY_KEYS_PER_STEP, BN=block, SHARED=shared_keys, KP=key_slots, FRAMES=frames,
+        D=d, BM=bm, J=QUERY_KEYS_PER_STEP, BN=block, SHARED=shared_keys, UNION=union, KP=key_slots, FRAMES=frames,
         DOT_PRECISION=_dot_precision(q.dtype), **_launch(4, 2),
     )
 

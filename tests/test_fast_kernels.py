@@ -156,6 +156,7 @@ DINO_SPECS = [
     DinoTopK(topk=3, source="qk", keep_special=False),
     DinoTopK(topk=2, source="qk", special_stride=2),
     DinoTopK(topk=3, mode="block", block=8, source="qk"),
+    DinoTopK(topk=3, mode="block", block=16, source="qk"),  # the union schedule (where a frame has ≥ 16 patches)
     DinoTopK(topk=2, mode="block", block=20, source="qk", keep_special=False, special_stride=3),
     DinoTopK(topk=2, mode="block", block=200, source="qk"),  # a block larger than a frame
 ]
@@ -180,6 +181,21 @@ def _with_schedule(schedule, case, *args):
         return case(*args)
     finally:
         del os.environ["SAF3R_DINO_SCHEDULE"]
+
+
+def _block_union_builds_no_lists_case():
+    """0.0 if block mode of a :data:`fast.UNION_TILES` size runs without building union lists, and another size
+    builds them."""
+    from saf3r_kernels import fast
+
+    layout = TokenLayout(num_frames=2, grid=(4, 8), special_before=1)
+    q, k, v = _qkv(layout, batch=1, heads=1, seed=2)
+    built = []
+    for block in (16, 12):
+        ctx = KernelContext(layout)
+        fast.dino_topk(DinoTopK(topk=2, mode="block", block=block, source="qk"), q, k, v, ctx)
+        built.append(ctx.has(("fast_dino_lists", "qk", 2, block)))
+    return 0.0 if built == [False, True] else 1.0
 
 
 def _query_attention_case(layout, dtype, topk, with_extra, shared_keys=False, coherent=False, tile=None):
@@ -265,6 +281,11 @@ def _interpreter_cases():
         if dtype == torch.float32:  # 8x8 tiles through the dispatch: one full tile and one of 56 per frame
             cases.append((f"dino_shared_keys_64_schedule-{tag}", lambda dtype=dtype: _with_schedule(
                 "shared_keys_64", _dino_case, DinoTopK(topk=4, source="qk"), big, dtype, 1), "2x"))
+        # Block mode's union schedule on 8x8 tiles: one full tile and one of 56 per frame, extra keys and none.
+        for keep_special in (True, False):
+            cases.append((f"dino_block64_union{'-special' * keep_special}-{tag}", lambda dtype=dtype, keep=keep_special:
+                          _dino_case(DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=keep),
+                                     big, dtype, 1), "2x"))
         cases.append((f"dino_several_tiles-{tag}",
                       lambda dtype=dtype: _dino_case(DinoTopK(topk=3, source="qk"), big, dtype, heads=1), "2x"))
         for with_extra in (False, True):
@@ -284,6 +305,7 @@ def _interpreter_cases():
             LAYOUTS["vggt_like"], dtype, 3, True, shared_keys=True, tile=64), "2x"))
         if dtype == torch.float32:
             cases.append(("per_frame_topk_rows-layout", _index_rows_case, 0.0))
+            cases.append(("dino_block_union_builds_no_lists", _block_union_builds_no_lists_case, 0.0))
         for channels in TOPK_CHANNELS:
             cases.append((f"per_frame_topk-c{channels}-{tag}",
                           lambda channels=channels, dtype=dtype: _topk_case(channels, dtype), 0.0))
