@@ -54,6 +54,7 @@ KINDS = {
     "dino-token": DinoTopK(topk=4, source="qk", keep_special=False),
     "dino-token-shared": DinoTopK(topk=4, source="qk", keep_special=False),
     "dino-token-shared64": DinoTopK(topk=4, source="qk", keep_special=False),
+    "dino-block16": DinoTopK(topk=4, mode="block", block=16, source="qk", keep_special=False),
     "dino-block64": DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=False),
     "dino-block64-lists": DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=False),
 }

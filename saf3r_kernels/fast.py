@@ -222,10 +222,10 @@ def token_schedule() -> str:
     return schedule
 
 
-UNION_TILES = (16, 32, 64, 128)
+UNION_TILES = (16, 64)
 """Block sizes (after clamping to a frame) that block mode runs as :func:`triton_dino.query_attention`'s ``union``
-schedule: each block is one query tile, whose distinct keys it finds per frame from the index, so no union lists are
-built or stored. Other sizes (not a power of two in 16..128) build the lists (:func:`dino_lists`)."""
+schedule: each block is one query tile (4×4 or 8×8 patches), whose distinct keys it finds per frame from the index,
+so no union lists are built or stored. Other sizes build the lists (:func:`dino_lists`)."""
 
 
 def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
