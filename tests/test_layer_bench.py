@@ -28,9 +28,9 @@ def test_layer_bench_cpu_smoke(tmp_path):
         shared = [row for row in rows if row["kind"] == kind]
         assert shared and all(row["schedule"] == schedule and row["tile"] == tile
                               and 1 <= row["distinct_keys_per_tile_frame"] <= tile * 4 for row in shared)
-    # an 8x8 grid: block mode of 64 is one tile per frame, timed on both block kernels
+    # an 8x8 grid: block mode of 64 is one tile per frame, timed on both block kernels; of 16, four tiles
     assert {row["kind"]: row["schedule"] for row in rows if row["kind"].startswith("dino-block")} == {
-        "dino-block64": "union", "dino-block64-lists": "lists"}
+        "dino-block16": "union", "dino-block64": "union", "dino-block64-lists": "lists"}
     # the 2x rule's baseline (fp16 dense SDPA against the same oracle) must itself be at fp16 rounding level
     assert all(row["rel_err"] < 2e-3 for row in rows if row["kind"] == "dense")
     failed = [(row["kind"], row.get("inputs"), row.get("error") or row["err_ratio"]) for row in rows
