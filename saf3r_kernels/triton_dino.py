@@ -301,8 +301,8 @@ def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torc
     Args:
         q, k, v, out: ``[B, H, N, D]``, last dimension contiguous, D a power of two ≥ 16.
         tile_rows: ``[num_tiles, BM]`` int32 patch query ids ``frame·P + patch`` (-1 = padding), spatially
-            coherent tiles (``TokenLayout.patch_groups``); BM = :data:`QUERY_TILE` for the block-diagonal schedule, any
-            power of two ≥ 16 for ``shared_keys`` (the deduplication sorts BM · K candidates per frame).
+            coherent tiles (``TokenLayout.patch_groups``); BM = :data:`QUERY_TILE` for the block-diagonal schedule,
+            any power of two ≥ 16 for ``shared_keys`` (the deduplication sorts BM · K candidates per frame).
         index: ``[B, S·P, S, K]`` per-frame Top-K patch ids (0..P-1) inside each key frame, int16 or int32,
             contiguous in its last two dimensions; a query's keys in one frame are distinct.
         num_patches, frame_len, frame_skip: P, tokens per frame, special tokens before a frame's patches: the patch
