@@ -5,8 +5,9 @@ formulation that keeps token mode's NMSE and runs near its ideal. This script gi
 comparison, which needs no GPU: per formulation (token mode, and block mode with 4×4 and 8×8 blocks of patch queries
 attending the union of their lists), the per-head NMSE ``‖O − O_dense‖² / ‖O_dense‖²`` against dense attention and
 the mean number of keys a patch query attends (the work a kernel that uses no mask would do); for token mode also
-the distinct keys a query tile of 16 or 64 loads per frame (the deduplicated schedules' work). All formulations build their index from the first head's q·k
-(``source="qk"``, K = 4: what the original profiles run), computed with the PyTorch reference kernels in fp32.
+the distinct keys a query tile of 16 or 64 loads per frame (the deduplicated schedules' work). All formulations
+build their index from the first head's q·k (``source="qk"``, K = 4: what the original profiles run), computed with
+the PyTorch reference kernels in fp32.
 
 Inputs: ``planted`` (``layer_bench.planted_qkv``: smooth per-frame shifted positional features, so a patch's Top-K
 keys are a neighbourhood of its correspondence, as DINO features give) on VGGT's token layout, and ``model`` (the

@@ -3,8 +3,9 @@
 Per model and configuration (``dense``, ``saf3r`` with the original profile), one warm-up forward, then one forward
 under ``torch.profiler`` (device activity): every kernel's self device time, summed by kernel name (the top
 ``--top``) and by category (:data:`CATEGORIES`: saf3r's DINO kernels, other Triton, attention, convolution, GEMM,
-normalization, index/gather, reduction/sort, copy, elementwise, other), with the forward's wall time beside it. Random-init full-size models, fp32 weights under bf16 autocast, on
-the lean path as the e2e benchmark runs them. Usage, from the repo root on the GPU machine::
+normalization, index/gather, reduction/sort, copy, elementwise, other), with the forward's wall time beside it.
+Random-init full-size models, fp32 weights under bf16 autocast, on the lean path as the e2e benchmark runs them.
+Usage, from the repo root on the GPU machine::
 
     python benchmarks/kernel_table.py --out $OUT/kernels.json --models vggt da3-giant --frames 200 --upstream-path .upstream
 

@@ -252,8 +252,7 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
            "heads": heads}
     union_tiles = fast.UNION_TILES
     if block_mode:
-        block = min(spec.block, layout.num_patches)
-        row["schedule"] = "union" if block in union_tiles and name not in BLOCK_LISTS else "lists"
+        row["schedule"] = "lists" if name in BLOCK_LISTS else fast.block_kernel(spec, layout)
         if row["schedule"] == "lists":
             fast.UNION_TILES = ()  # this row's kernel; restored below
     if token_mode:
@@ -274,7 +273,7 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
             elif token_mode:  # shared keys: a step scores the tile's distinct keys of its frames
                 row["distinct_keys_per_tile_frame"] = distinct_keys_per_tile_frame(local, layout, gen, row["tile"])
             elif row["schedule"] == "union":  # every query of a block scores the block's distinct keys
-                distinct = distinct_keys_per_tile_frame(local, layout, gen, block)
+                distinct = distinct_keys_per_tile_frame(local, layout, gen, min(spec.block, layout.num_patches))
                 row["distinct_keys_per_tile_frame"] = distinct
                 row["processed_patch_flops"] = (4.0 * layout.num_frames * layout.num_patches * HEAD_DIM * heads
                                                 * layout.num_frames * distinct)

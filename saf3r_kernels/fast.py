@@ -228,6 +228,12 @@ schedule: each block is one query tile (4×4 or 8×8 patches), whose distinct ke
 so no union lists are built or stored. Other sizes build the lists (:func:`dino_lists`)."""
 
 
+def block_kernel(spec: DinoTopK, layout: TokenLayout) -> str:
+    """Which kernel block-mode ``spec`` runs on at ``layout``: ``"union"`` (a block of :data:`UNION_TILES` once
+    clamped to a frame) or ``"lists"``."""
+    return "union" if min(spec.block, layout.num_patches) in UNION_TILES else "lists"
+
+
 def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
     """Token mode: :func:`triton_dino.query_attention` straight from the per-frame index (exact per query, no
     memory beyond the index). Block mode: the same kernel's ``union`` schedule for blocks of :data:`UNION_TILES`,
@@ -247,8 +253,8 @@ def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
         triton_dino.query_attention(q, k, v, out, tiles, index, lay.num_patches, lay.tokens_per_frame,
                                     lay.special_before, extra, shared_keys=schedule != "block_diagonal")
         return out
-    block = min(spec.block, lay.num_patches)
-    if block in UNION_TILES:
+    if block_kernel(spec, lay) == "union":
+        block = min(spec.block, lay.num_patches)
         tiles = ctx.keys(("query_tiles", block), lambda: _query_tiles(lay, q.device, block))
         triton_dino.query_attention(q, k, v, out, tiles, dino_local_index(spec, q, k, ctx), lay.num_patches,
                                     lay.tokens_per_frame, lay.special_before, extra, shared_keys=True, union=True)

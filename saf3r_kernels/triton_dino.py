@@ -8,9 +8,10 @@ compiled or benchmarked per sequence length, and Triton's on-disk cache holds ev
   straight from the ``[B, S·P, S, K]`` int16 index (no union lists, so no memory beyond the index). A program
   holds a tile of spatially coherent queries; two schedules (docs/design.md "Token-mode DINO Top-K schedules"):
   one ``tl.dot`` per step masked to each query's own columns (block diagonal, 16-query tiles), or the tile's
-  distinct keys of a few frames, found by sorting, masked to ownership (shared keys, tiles of 16 or more).
-- :func:`tile_attention` (block mode): attention of query tiles over a key list shared by the tile (CSR): every
-  query of a tile attends the union of the block's key lists.
+  distinct keys of a few frames, found by sorting, masked to ownership (shared keys, tiles of 16 or more). With
+  ``union`` it runs block mode on blocks of one tile: every query attends the tile's distinct keys.
+- :func:`tile_attention` (block mode of other sizes): attention of query tiles over a key list shared by the tile
+  (CSR): every query of a tile attends the union of the block's key lists.
 - :func:`per_frame_topk`: for every query row and every frame, the ``topk`` most similar key rows of that frame,
   fused (the similarity tile never leaves the chip), so the per-input index costs O(N·S·K) memory and no N² traffic.
 

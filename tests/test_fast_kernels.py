@@ -283,9 +283,9 @@ def _interpreter_cases():
                 "shared_keys_64", _dino_case, DinoTopK(topk=4, source="qk"), big, dtype, 1), "2x"))
         # Block mode's union schedule on 8x8 tiles: one full tile and one of 56 per frame, extra keys and none.
         for keep_special in (True, False):
-            cases.append((f"dino_block64_union{'-special' * keep_special}-{tag}", lambda dtype=dtype, keep=keep_special:
-                          _dino_case(DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=keep),
-                                     big, dtype, 1), "2x"))
+            spec = DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=keep_special)
+            cases.append((f"dino_block64_union{'-special' * keep_special}-{tag}",
+                          lambda dtype=dtype, spec=spec: _dino_case(spec, big, dtype, 1), "2x"))
         cases.append((f"dino_several_tiles-{tag}",
                       lambda dtype=dtype: _dino_case(DinoTopK(topk=3, source="qk"), big, dtype, heads=1), "2x"))
         for with_extra in (False, True):
