@@ -136,6 +136,14 @@ class Config:
     max_frames: int | None = None
     failed_at: int | None = None
     """Frame count at which it ran out of memory (larger ones are skipped)."""
+    qk_prep: str = "upstream"
+    """``$SAF3R_QK_PREP`` of its forwards (patched configurations; ``--qk-prep``)."""
+
+    @property
+    def all_dense(self) -> bool:
+        """Dense attention everywhere (``dense``, ``upstream``, or a patch with an all-dense profile)."""
+        return self.sparsity_target is None and (
+            self.profile is None or {kind for layer in self.profile.kinds() for kind in layer} == {"dense"})
 
 
 class LeanPath:
@@ -312,17 +320,22 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
     if "upstream" in args.configs and on_lean and args.upstream_max_frames > 0:
         configs.append(Config("upstream", False, max_frames=args.upstream_max_frames))
     profiles = args.profiles if "saf3r" in args.configs else {}
+    patched = []
     for label, spec in profiles.items():
         spec = spec.format(model=name)
         try:
             profile = resolve_profile(spec, model, adapter)
-            configs.append(Config(label, on_lean, profile=profile))
+            patched.append(Config(label, on_lean, profile=profile))
             entry["configs"][label] = {"profile": spec, "kernel_counts": dict(profile.counts())}
         except Saf3rError as exc:
             entry["configs"][label] = {"profile": spec, "error": str(exc)}
             log(f"[{name}] {label} profile {spec}: {exc}")
     if "stride" in args.configs:
-        configs += [Config(f"stride-{target:.2f}", on_lean, sparsity_target=target) for target in args.sparsity]
+        patched += [Config(f"stride-{target:.2f}", on_lean, sparsity_target=target) for target in args.sparsity]
+    for config in patched:  # each patched configuration once per --qk-prep mode; "+MODE" past the first
+        for i, mode in enumerate(args.qk_prep):
+            configs.append(dataclasses.replace(config, label=config.label + (f"+{mode}" if i else ""),
+                                               qk_prep=mode))
 
     if args.compile_regions:
         entry["compiled"] = compile_regions(adapter, model, args.compile_regions, args.compile_backend)
@@ -337,7 +350,7 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
     try:
         for frames, warmup in [(args.warmup_frames, True), *((s, False) for s in args.frames)]:
             for config in configs:
-                if warmup and config.label == "dense" and args.dense_warmup_frames:
+                if warmup and config.all_dense and args.dense_warmup_frames:
                     frames = args.dense_warmup_frames
                 elif warmup:
                     frames = args.warmup_frames
@@ -355,6 +368,8 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
                 else:
                     if lean_path is not None:
                         lean_path.set(config.lean)
+                    record["qk_prep"] = config.qk_prep if profile is not None else "upstream (unpatched)"
+                    os.environ["SAF3R_QK_PREP"] = config.qk_prep
                     try:
                         record.update(measure(model, adapter, profile, frames, image_hw, args, timer,
                                               1 if warmup else args.repeats))
@@ -379,6 +394,7 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
                 write_json(args.out, results)
     finally:
         timer.remove()
+        os.environ.pop("SAF3R_QK_PREP", None)
         if lean_path is not None:
             lean_path.set(False)
 
@@ -539,6 +555,9 @@ def parse_args(argv=None):
                         help="the saf3r configurations' profiles: SPEC a path ({model} is replaced by the model "
                              "name), a built-in name or uniform:KIND,param=value; SPEC runs as the configuration "
                              f"saf3r, LABEL=SPEC as saf3r-LABEL, all in one process (default: {SEED_PROFILE})")
+    parser.add_argument("--qk-prep", nargs="+", default=["upstream"], choices=["upstream", "fused"],
+                        help="q/k preparation of the patched configurations (SAF3R_QK_PREP); several: each patched "
+                             "configuration once per mode, the later ones labelled LABEL+MODE")
     parser.add_argument("--sparsity", nargs="*", type=float, help="uniform-stride sparsity targets (default "
                         "0.90 0.95; none with --quick)")
     parser.add_argument("--backend", choices=["auto", "fast", "reference"],
@@ -596,6 +615,8 @@ def parse_args(argv=None):
         parser.error("--sparsity targets must be in (0, 1)")
     if args.repeats < 1:
         parser.error("--repeats must be >= 1")
+    if len(set(args.qk_prep)) != len(args.qk_prep):
+        parser.error("--qk-prep: each mode once")
     args.warmup_frames = args.warmup_frames or args.frames[0]
     args.backend = args.backend or ("fast" if args.device.type == "cuda" else "reference")
     dtype = args.dtype or ("bf16" if args.device.type == "cuda" else "fp32")

@@ -2,8 +2,9 @@
 
 Per model and configuration (``dense``, ``saf3r`` with the original profile), one warm-up forward, then one forward
 under ``torch.profiler`` (device activity): every kernel's self device time, summed by kernel name (the top
-``--top``) and by category (:data:`CATEGORIES`: saf3r's DINO kernels, other Triton, attention, convolution, GEMM,
-normalization, index/gather, reduction/sort, copy, elementwise, other), with the forward's wall time beside it.
+``--top``) and by category (:data:`CATEGORIES`: saf3r's DINO kernels, its fused q/k preparation, other Triton,
+attention, convolution, GEMM, normalization, index/gather, reduction/sort, copy, elementwise, other), with the
+forward's wall time beside it.
 Random-init full-size models, fp32 weights under bf16 autocast, on the lean path as the e2e benchmark runs them.
 Usage, from the repo root on the GPU machine::
 
@@ -25,6 +26,7 @@ from pathlib import Path
 
 CATEGORIES = (  # first match wins; matched against the lower-cased kernel (or CPU operator) name
     ("saf3r dino (Triton)", r"_query_attention_kernel|_tile_attention_kernel|_per_frame_topk_kernel"),
+    ("saf3r q/k prep (Triton)", r"_norm_rope_kernel"),
     ("compiled (Triton)", r"triton"),
     ("attention", r"flash|fmha|sdpa|attention"),
     ("convolution", r"conv|fprop|dgrad|wgrad"),

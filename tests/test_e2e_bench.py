@@ -1,6 +1,7 @@
 """``benchmarks/e2e_bench.py --profile`` with several entries: ``SPEC`` / ``LABEL=SPEC`` parsing, and several saf3r
 configurations timed in one process on the tiny models (the whole script on CPU: tests/test_vggt_lean.py)."""
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -124,3 +125,31 @@ def test_e2e_bench_records_the_compiled_regions(tmp_path):
     bad = subprocess.run(cmd[:-4] + ["--compile-regions", "trunk"], capture_output=True, text=True, cwd=REPO,
                          timeout=120)
     assert bad.returncode == 2 and "--compile-regions" in bad.stderr.strip().splitlines()[-1]
+
+
+def test_qk_prep_modes_run_each_patched_configuration_once_per_mode(tmp_path):
+    """--qk-prep upstream fused: every patched configuration twice (``LABEL`` and ``LABEL+fused``), each record
+    naming its mode; an all-dense profile warms up at --dense-warmup-frames like dense (the fused kernel runs under
+    the Triton interpreter here)."""
+    from saf3r_vggt.adapter import VGGTAdapter
+
+    pytest.importorskip("vggt", reason=f"upstream VGGT is not installed: {VGGTAdapter.install_hint}")
+    pytest.importorskip("triton")
+    out = tmp_path / "e2e.json"
+    cmd = [sys.executable, str(REPO / "benchmarks" / "e2e_bench.py"), "--out", str(out), "--device", "cpu",
+           "--tiny", "--models", "vggt", "--frames", "3", "--warmup-frames", "3", "--dense-warmup-frames", "2",
+           "--configs", "dense", "saf3r", "--profile", "s4=uniform:stride,stride=4", "all=dense",
+           "--qk-prep", "upstream", "fused"]
+    env = {**os.environ, "TRITON_INTERPRET": "1"}
+    done = subprocess.run(cmd, capture_output=True, text=True, cwd=REPO, timeout=300, env=env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    entry = json.loads(out.read_text())["models"]["vggt"]
+    warmups = {r["config"]: r["frames"] for r in entry["warmup"]}
+    assert warmups == {"dense": 2, "saf3r-s4": 3, "saf3r-s4+fused": 3, "saf3r-all": 2, "saf3r-all+fused": 2}
+    runs = {r["config"]: r for r in entry["runs"]}
+    assert {label: r["qk_prep"] for label, r in runs.items()} == {
+        "dense": "upstream (unpatched)", "saf3r-s4": "upstream", "saf3r-s4+fused": "fused",
+        "saf3r-all": "upstream", "saf3r-all+fused": "fused"}
+    assert all(r["status"] == "ok" for r in runs.values())
+    bad = subprocess.run(cmd[:-1] + ["upstream"], capture_output=True, text=True, cwd=REPO, timeout=120)
+    assert bad.returncode == 2 and "--qk-prep: each mode once" in bad.stderr.strip().splitlines()[-1]

@@ -1,6 +1,7 @@
 """Replacement forwards for upstream attention modules: the module's own math with ``attend`` in SDPA's place."""
 from __future__ import annotations
 
+import os
 from typing import TYPE_CHECKING, Callable
 
 import torch
@@ -20,6 +21,71 @@ def heads_per_chunk(num_heads: int, tokens: int, head_dim: int, batch: int = 1) 
     return max(1, min(num_heads, HEAD_CHUNK_BYTES // max(1, batch * tokens * head_dim * 4)))
 
 
+QK_PREPS = ("upstream", "fused")
+"""How a patched DINOv2-style attention prepares q and k (``$SAF3R_QK_PREP``): ``upstream``, the module's own
+norms and RoPE (the default: bitwise upstream's); ``fused``, one Triton kernel per tensor (:func:`fused_qk_prep`)."""
+ROPE2D_TABLES = {"RotaryPositionEmbedding2D": "_compute_frequency_components", "RoPE2D": "get_cos_sin"}
+"""Upstream 2D RoPE classes the fused preparation reproduces, and the method of each that returns its ``(cos, sin)``
+tables ``(dim, seq_len, device, dtype)``: VGGT's and DA3's, and π³'s PyTorch one (not its compiled cuRoPE2D)."""
+
+
+def qk_prep() -> str:
+    """``$SAF3R_QK_PREP``, else ``upstream``."""
+    mode = os.environ.get("SAF3R_QK_PREP") or QK_PREPS[0]
+    if mode not in QK_PREPS:
+        raise ValueError(f"SAF3R_QK_PREP={mode!r}: expected one of {', '.join(QK_PREPS)}")
+    return mode
+
+
+def fused_qk_prep(attn: nn.Module, cast_qk_to_v: bool = False) -> Callable | None:
+    """``prep(q, k, pos, out_dtype) -> (q, k)``: ``rope(q_norm(q))`` and ``rope(k_norm(k))`` of ``attn``
+    (``[B, H, N, D]``), each as one Triton kernel (:func:`saf3r_kernels.triton_qk.norm_rope`), in ``out_dtype``
+    (the attention's, v's dtype), with upstream's own RoPE tables in the dtype upstream builds them. None where it does not apply: no Triton, q/k norms
+    other than a LayerNorm over the head or Identity, a RoPE other than :data:`ROPE2D_TABLES`'s.
+
+    The same math as upstream's element-wise ops, in fp32 with one rounding at the end where upstream rounds after
+    each op (under autocast upstream keeps fp32 q/k and SDPA casts them; π³ casts after the norm).
+    """
+    try:
+        from saf3r_kernels import triton_qk
+    except ImportError:  # Triton is optional (saf3r[fast])
+        return None
+    head_dim = attn.qkv.out_features // (3 * attn.num_heads)
+
+    def fits(norm):
+        return isinstance(norm, nn.Identity) or (isinstance(norm, nn.LayerNorm)
+                                                 and tuple(norm.normalized_shape) == (head_dim,))
+
+    rope = getattr(attn, "rope", None)
+    tables = getattr(rope, ROPE2D_TABLES.get(type(rope).__name__, ""), None) if rope is not None else None
+    quarter = head_dim // 4
+    if not (fits(attn.q_norm) and fits(attn.k_norm)) or (rope is not None and tables is None) \
+            or head_dim % 4 or quarter & (quarter - 1):
+        return None
+
+    def prep(q: torch.Tensor, k: torch.Tensor, pos: torch.Tensor | None,
+             out_dtype: torch.dtype) -> tuple[torch.Tensor, torch.Tensor]:
+        rope_args = None
+        if rope is not None and pos is not None:
+            # The dtype of the tokens upstream hands its RoPE, in which it builds its tables.
+            if cast_qk_to_v:
+                table_dtype = out_dtype
+            elif isinstance(attn.q_norm, nn.LayerNorm) and torch.is_autocast_enabled(q.device.type):
+                table_dtype = torch.float32  # autocast runs layer_norm in fp32
+            else:
+                table_dtype = q.dtype
+            cos, sin = tables(head_dim // 2, int(pos.max()) + 1, q.device, table_dtype)  # upstream's own cache
+            rope_args = (cos, sin, pos)
+
+        def one(x, norm):
+            norm_args = (norm.weight, norm.bias, norm.eps) if isinstance(norm, nn.LayerNorm) else None
+            return triton_qk.norm_rope(x, out_dtype, norm_args, rope_args)
+
+        return one(q, attn.q_norm), one(k, attn.k_norm)
+
+    return prep
+
+
 def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool = False,
                              pos_arg: str = "pos") -> Callable:
     """Forward for DINOv2-style attention (VGGT, DA3, π³): ``qkv`` Linear → ``[3, B, H, N, D]``, ``q_norm`` /
@@ -30,9 +96,12 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
 
     When ``attend`` takes head chunks (``attend.takes_head_chunks``, saf3r's own patch), the norms, RoPE and
     attention run a chunk of heads at a time (:func:`heads_per_chunk`): the same per-head math, without the
-    whole layer's fp32 q and k and their RoPE intermediates alive at once.
+    whole layer's fp32 q and k and their RoPE intermediates alive at once. With ``SAF3R_QK_PREP=fused``
+    (:func:`qk_prep`), on CUDA tensors the norms and RoPE of q and of k run as one kernel each
+    (:func:`fused_qk_prep`).
     """
     chunked = getattr(attend, "takes_head_chunks", False)
+    fused: list = []  # fused_qk_prep's result, resolved at the first forward that asks for it (imports Triton)
 
     def forward(x, *args, **kwargs):
         pos = args[0] if args else kwargs.get(pos_arg)
@@ -45,6 +114,11 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
         rope = getattr(attn, "rope", None)
 
         def prepare(q, k):
+            if (q.is_cuda or _interpreting()) and qk_prep() == "fused":
+                if not fused:
+                    fused.append(fused_qk_prep(attn, cast_qk_to_v))
+                if fused[0] is not None:
+                    return fused[0](q, k, pos, v.dtype)
             q, k = attn.q_norm(q), attn.k_norm(k)
             if cast_qk_to_v:
                 q, k = q.to(v.dtype), k.to(v.dtype)
@@ -69,3 +143,8 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
         return attn.proj_drop(attn.proj(out))
 
     return forward
+
+
+def _interpreting() -> bool:
+    # Triton's interpreter runs the fused kernel on CPU tensors (the tests).
+    return os.environ.get("TRITON_INTERPRET") == "1"

@@ -1,0 +1,211 @@
+"""The fused q/k preparation (``SAF3R_QK_PREP=fused``): :func:`saf3r_kernels.triton_qk.norm_rope` against
+upstream's own LayerNorm and 2D RoPE run in float64, with flash-attention's 2× rule (error at most twice that of
+upstream's fp32 math cast to the same dtype, + 1e-6), over a grid of shapes, norms and positions; then every
+registered adapter whose attention it applies to, patched with an all-dense profile, fused against upstream's prep.
+
+The kernel runs under the Triton interpreter in one child process (``TRITON_INTERPRET=1`` must be set before Triton
+is imported), as in ``test_fast_kernels.py``; the child runs this file as a script and prints one JSON line per case.
+"""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import torch
+from torch import nn
+
+from saf3r_adapters.core.registry import get_registry
+
+FUSED_ADAPTERS = ("vggt", "pi3", "da3")
+"""Adapters whose global attention is DINOv2-style with LayerNorm q/k norms and an upstream 2D RoPE."""
+TINY_IMAGE_HW = (56, 84)
+
+
+def _upstream_rope():
+    from depth_anything_3.model.dinov2.layers.rope import RotaryPositionEmbedding2D  # on PyPI: always there
+
+    return RotaryPositionEmbedding2D(frequency=100.0)
+
+
+def _upstream_prep(x, norm, rope, pos):
+    y = norm(x) if norm is not None else x
+    return rope(y, pos) if rope is not None else y
+
+
+def _kernel_case(dtype, heads=3, tokens=37, head_dim=64, batch=2, with_norm=True, affine=True, with_rope=True,
+                 shared_pos=False, seed=0):
+    """(error, baseline error) of norm_rope on a strided q view of a qkv projection's output."""
+    from saf3r_kernels import oracle, triton_qk
+
+    gen = torch.Generator().manual_seed(seed)
+    qkv = torch.randn(batch, tokens, 3, heads, head_dim, generator=gen).mul(3).add(0.5).to(dtype)
+    x = qkv.permute(2, 0, 3, 1, 4)[0]  # [B, H, N, D], strided, as the attention forward's q
+    norm = nn.LayerNorm(head_dim, elementwise_affine=affine) if with_norm else None
+    if norm is not None and affine:
+        with torch.no_grad():
+            norm.weight.copy_(torch.randn(head_dim, generator=gen))
+            norm.bias.copy_(torch.randn(head_dim, generator=gen))
+    rope = _upstream_rope() if with_rope else None
+    pos = torch.randint(0, 40, (1 if shared_pos else batch, tokens, 2), generator=gen)
+    with torch.no_grad():
+        exact = _upstream_prep(x.double(), norm.double() if norm is not None else None, rope, pos)
+        baseline = _upstream_prep(x.float(), norm.float() if norm is not None else None, rope, pos).to(dtype)
+        rope_args = None
+        if rope is not None:
+            cos, sin = rope._compute_frequency_components(head_dim // 2, int(pos.max()) + 1, x.device,
+                                                          torch.float32)
+            rope_args = (cos, sin, pos)
+        norm_args = (norm.weight, norm.bias, norm.eps) if norm is not None else None
+        out = triton_qk.norm_rope(x, dtype, norm_args, rope_args)
+    if out.dtype != dtype or not out.is_contiguous():
+        raise AssertionError(f"norm_rope returned {out.dtype}, contiguous={out.is_contiguous()}")
+    return oracle.relative_error(out, exact), oracle.relative_error(baseline, exact)
+
+
+def _adapter_case(name):
+    """Relative change of a tiny model's outputs, all-dense patch, fused prep against upstream's (fp32)."""
+    import saf3r_adapters as saf3r
+    from saf3r_adapters.testing import flatten_outputs, relative_change
+    from saf3r_kernels import triton_qk
+
+    adapter = get_registry().adapter(name)
+    torch.manual_seed(0)
+    model = adapter.tiny().eval()
+    args, kwargs = adapter.example_inputs(model, 2, TINY_IMAGE_HW)
+    outputs, calls = {}, []
+    norm_rope = triton_qk.norm_rope
+
+    def counting(*a, **k):
+        calls.append(1)
+        return norm_rope(*a, **k)
+
+    triton_qk.norm_rope = counting
+    try:
+        for mode in ("upstream", "fused"):
+            os.environ["SAF3R_QK_PREP"] = mode
+            with saf3r.patch(model, "dense", adapter=adapter), torch.no_grad():
+                outputs[mode] = flatten_outputs(model(*args, **kwargs))
+    finally:
+        triton_qk.norm_rope = norm_rope
+        os.environ.pop("SAF3R_QK_PREP", None)
+    if not calls:
+        raise AssertionError(f"{name}: SAF3R_QK_PREP=fused did not run the fused kernel")
+    change = relative_change(outputs["fused"], outputs["upstream"])
+    return max(change.values())
+
+
+def _interpreter_cases():
+    cases = []
+    for dtype in (torch.float32, torch.float16):
+        tag = str(dtype).removeprefix("torch.")
+        for tokens, heads, head_dim in ((37, 3, 64), (130, 2, 64), (5, 1, 32), (64, 2, 128)):
+            cases.append((f"norm_rope-n{tokens}-h{heads}-d{head_dim}-{tag}",
+                          lambda dtype=dtype, n=tokens, h=heads, d=head_dim: _kernel_case(dtype, h, n, d), "2x"))
+        for variant, kwargs in (("no-affine", {"affine": False}), ("no-norm", {"with_norm": False}),
+                                ("no-rope", {"with_rope": False}), ("shared-pos", {"shared_pos": True})):
+            cases.append((f"norm_rope-{variant}-{tag}", lambda dtype=dtype, kw=kwargs: _kernel_case(dtype, **kw),
+                          "2x"))
+    for name in FUSED_ADAPTERS:
+        if name in get_registry().adapters and not get_registry().adapter(name).missing_upstream():
+            cases.append((f"adapter-{name}-dense-fused", lambda name=name: _adapter_case(name), 1e-5))
+    return cases
+
+
+def _run_interpreter_cases() -> None:
+    for name, run, bound in _interpreter_cases():
+        try:
+            value = run()
+            if bound == "2x":
+                value, baseline = value
+                bound = 2 * baseline + 1e-6
+            result = {"name": name, "value": value, "bound": bound}
+        except Exception as exc:  # reported to the parent test, which fails with the message
+            result = {"name": name, "error": f"{type(exc).__name__}: {exc}"}
+        print(json.dumps(result), flush=True)
+
+
+@pytest.fixture(scope="module")
+def interpreter_results():
+    pytest.importorskip("triton", reason="Triton kernels need triton (pip install 'saf3r[fast]')")
+    env = {**os.environ, "TRITON_INTERPRET": "1"}
+    proc = subprocess.run([sys.executable, str(Path(__file__).resolve())], env=env, capture_output=True, text=True,
+                          timeout=600, cwd=Path(__file__).resolve().parent)
+    if proc.returncode != 0:
+        pytest.fail(f"interpreter child failed ({proc.returncode}):\n{proc.stderr[-4000:]}")
+    # Upstream prints to stdout too (π³: "Warning, cannot find cuda-compiled version of RoPE2D ..."): JSON lines only.
+    return {r["name"]: r for r in map(json.loads, (line for line in proc.stdout.splitlines() if line.startswith("{")))}
+
+
+@pytest.mark.parametrize("name", [name for name, _, _ in _interpreter_cases()])
+def test_fused_qk_prep_under_interpreter(interpreter_results, name):
+    assert name in interpreter_results, f"case {name} did not run (cases: {sorted(interpreter_results)})"
+    result = interpreter_results[name]
+    assert "error" not in result, result.get("error")
+    assert result["value"] <= result["bound"], f"{name}: {result['value']:.3g} > {result['bound']:.3g}"
+
+
+def test_fused_prep_applies_to_layer_norm_and_upstream_rope_only():
+    """The fused path is taken only where it reproduces the module: LayerNorm over the head (or Identity) q/k norms
+    and one of the upstream 2D RoPE classes; anything else keeps upstream's ops."""
+    pytest.importorskip("triton")
+    from saf3r_adapters.kit.attention import fused_qk_prep
+
+    def attention(norm=nn.LayerNorm, rope=None, dim=128, heads=2):
+        attn = nn.Module()
+        attn.qkv, attn.num_heads = nn.Linear(dim, 3 * dim), heads
+        attn.q_norm, attn.k_norm = norm(dim // heads), norm(dim // heads)
+        attn.rope = rope
+        return attn
+
+    class RMSNorm(nn.Module):
+        def __init__(self, dim):
+            super().__init__()
+
+    class OtherRope(nn.Module):
+        pass
+
+    assert fused_qk_prep(attention()) is not None
+    assert fused_qk_prep(attention(norm=lambda d: nn.Identity(), rope=_upstream_rope())) is not None
+    assert fused_qk_prep(attention(rope=_upstream_rope())) is not None
+    assert fused_qk_prep(attention(norm=RMSNorm)) is None
+    assert fused_qk_prep(attention(rope=OtherRope())) is None
+    assert fused_qk_prep(attention(dim=96, heads=4)) is None  # head dim 24: a quarter of 6 is no power of two
+
+
+def test_unknown_qk_prep_mode_is_one_clear_error(monkeypatch):
+    from saf3r_adapters.kit.attention import qk_prep
+
+    monkeypatch.setenv("SAF3R_QK_PREP", "fast")
+    with pytest.raises(ValueError, match="SAF3R_QK_PREP='fast': expected one of upstream, fused"):
+        qk_prep()
+    monkeypatch.delenv("SAF3R_QK_PREP")
+    assert qk_prep() == "upstream"
+
+
+def test_qk_prep_bench_runs_on_a_tiny_layer(tmp_path):
+    """``benchmarks/qk_prep_bench.py`` in its CPU smoke-test mode: every field of a run, the fused layer's output
+    as close to upstream's as its prep is."""
+    pytest.importorskip("triton")
+    out = tmp_path / "qk_prep.json"
+    repo = Path(__file__).resolve().parents[1]
+    done = subprocess.run([sys.executable, str(repo / "benchmarks" / "qk_prep_bench.py"), "--out", str(out),
+                           "--frames", "2", "--device", "cpu", "--tiny"], capture_output=True, text=True, timeout=300,
+                          env={**os.environ, "TRITON_INTERPRET": "1", "PYTHONPATH": str(repo)})
+    assert done.returncode == 0, done.stderr[-3000:]
+    (run,) = json.loads(out.read_text())["runs"]
+    assert run["tokens"] == 2 * (5 + 3 * 4)
+    for key in ("prep_upstream_s", "prep_fused_s", "layer_module_s", "layer_patched_upstream_s",
+                "layer_patched_fused_s"):
+        assert run[key] > 0, key
+    assert run["layer_patched_upstream_rel_err"] == 0.0  # the patched forward with upstream's prep is upstream's
+    assert max(run["prep_rel_err_q"], run["prep_rel_err_k"], run["layer_patched_fused_rel_err"]) < 1e-5
+
+
+if __name__ == "__main__":
+    if os.environ.get("TRITON_INTERPRET") != "1":
+        sys.exit("run with TRITON_INTERPRET=1 (the pytest tests do)")
+    _run_interpreter_cases()
