@@ -22,17 +22,13 @@ def card(device: torch.device) -> dict:
             "triton": triton_version}
 
 
-TINY_IMAGE_HW = (56, 84)
-"""Input size of the adapters' tiny models in the benchmarks' CPU smoke tests."""
-
-
 def random_model(name: str, device, tiny: bool = False):
     """``(adapter, model, image_hw)``: the random-init model ``name`` (seed 0; the adapter's tiny model of the same
     classes with ``tiny``) in eval mode on ``device``, and the image size the benchmarks run it at (the adapter's
-    ``reference_image_hw``; :data:`TINY_IMAGE_HW` for a tiny model)."""
+    ``reference_image_hw``; ``tiny_image_hw`` for a tiny model)."""
     import saf3r_adapters as saf3r
 
     adapter = saf3r.get_registry().adapter_for_model_name(name)
     torch.manual_seed(0)
     model = (adapter.tiny().to(device) if tiny else adapter.build(name, "random", device=device)).eval()
-    return adapter, model, TINY_IMAGE_HW if tiny else adapter.reference_image_hw[name]
+    return adapter, model, adapter.tiny_image_hw if tiny else adapter.reference_image_hw[name]

@@ -19,7 +19,7 @@ from pathlib import Path
 import torch
 from torch import nn
 
-from bench_env import TINY_IMAGE_HW, card  # benchmarks/ is on sys.path: these run as scripts
+from bench_env import card  # benchmarks/ is on sys.path: these run as scripts
 
 MODELS = ("vggt", "pi3", "da3-giant")
 """Models benchmarked; each runs at its adapter's ``reference_image_hw`` (the model's preprocessing of 4:3 photos)."""
@@ -302,7 +302,7 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
     torch.manual_seed(0)
     model = (adapter.tiny().to(device) if args.tiny else adapter.build(name, "random", device=device)).eval()
     synchronize(device)
-    image_hw = TINY_IMAGE_HW if args.tiny else adapter.reference_image_hw[name]
+    image_hw = adapter.tiny_image_hw if args.tiny else adapter.reference_image_hw[name]
     entry = results["models"][name] = {
         "identity": adapter.model_identity(model), "image_hw": list(image_hw),
         "parameters": sum(p.numel() for p in model.parameters()), "build_s": time.perf_counter() - build_start,

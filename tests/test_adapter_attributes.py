@@ -14,7 +14,6 @@ from saf3r_adapters.cli import main as cli_main
 from saf3r_adapters.core.registry import get_registry
 
 ADAPTERS = sorted(get_registry().adapters)
-TINY_IMAGE_HW = (56, 84)  # the tiny models' input in the benchmarks' --tiny runs (benchmarks/bench_env.py)
 
 
 def adapter_or_skip(name: str):
@@ -161,7 +160,7 @@ def test_the_importer_asks_the_registry(toy_registry, tmp_path):
 def tiny_and_inputs(adapter):
     torch.manual_seed(0)
     model = adapter.tiny()
-    args, kwargs = adapter.example_inputs(model, 2, TINY_IMAGE_HW)
+    args, kwargs = adapter.example_inputs(model, 2, adapter.tiny_image_hw)
     return model, args, kwargs
 
 
@@ -205,7 +204,7 @@ def test_lean_path_keeps_the_outputs_and_comes_off(name):
         with torch.inference_mode():
             lean = model(*args, **kwargs)
         assert handle.last_kept_bytes > 0 and handle.last_kept_dtype == torch.float32
-        record = handle.describe([2, 3], TINY_IMAGE_HW)
+        record = handle.describe([2, 3], adapter.tiny_image_hw)
         assert set(record["layer_output_bytes_fp32"]) == {"2", "3"} and record["keep_layers"]
         json.dumps(record)
     finally:

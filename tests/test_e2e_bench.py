@@ -90,7 +90,7 @@ def test_compiled_regions_give_the_same_outputs(tmp_path):
     adapter = VGGTAdapter()
     torch.manual_seed(0)
     model = adapter.tiny().eval()
-    inputs = {s: adapter.example_inputs(model, s, (56, 84)) for s in (2, 3)}
+    inputs = {s: adapter.example_inputs(model, s, adapter.tiny_image_hw) for s in (2, 3)}
     with torch.no_grad():
         before = {s: model(*args, **kwargs) for s, (args, kwargs) in inputs.items()}
         record = e2e_bench.compile_regions(adapter, model, ["frame_blocks", "heads"], "aot_eager")

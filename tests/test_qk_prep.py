@@ -22,7 +22,6 @@ from saf3r_adapters.core.registry import get_registry
 
 FUSED_ADAPTERS = ("vggt", "pi3", "da3")
 """Adapters whose global attention is DINOv2-style with LayerNorm q/k norms and an upstream 2D RoPE."""
-TINY_IMAGE_HW = (56, 84)
 
 
 def _upstream_rope():
@@ -75,7 +74,7 @@ def _adapter_case(name):
     adapter = get_registry().adapter(name)
     torch.manual_seed(0)
     model = adapter.tiny().eval()
-    args, kwargs = adapter.example_inputs(model, 2, TINY_IMAGE_HW)
+    args, kwargs = adapter.example_inputs(model, 2, adapter.tiny_image_hw)
     outputs, calls = {}, []
     norm_rope = triton_qk.norm_rope
 

@@ -122,6 +122,7 @@ class Adapter:
         upstream_on_pypi: False where the upstream exists only on GitHub.
         hub_ids: ``{model name: Hugging Face Hub id}`` of the published weights.
         reference_image_hw: ``{model name: (H, W)}`` of a 640×480 photo after the model's preprocessing.
+        tiny_image_hw: ``(H, W)`` of the :meth:`tiny` model's inputs in tests.
         resolution: what ``resolution`` means in :meth:`preprocess` (:class:`ResolutionSetting`), or None.
         original_profile: the model the original SAF3R JSON profiles are for (:class:`OriginalModel`), or None.
         demo_model: the model ``saf3r demo`` runs by default, or None.
@@ -142,6 +143,9 @@ class Adapter:
     reference_image_hw: dict[str, tuple[int, int]] = {}
     """Per model name, the image ``(H, W)`` the model's own preprocessing makes of a 640×480 photo: the input that
     built-in profiles, ``saf3r inspect`` and the benchmarks state sparsity and speed at."""
+    tiny_image_hw: tuple[int, int] = (56, 84)
+    """The image ``(H, W)`` that :meth:`tiny` models run at in tests and the benchmarks' CPU smoke runs (4×6
+    patches of 14 pixels)."""
     resolution: ResolutionSetting | None = None
     """What ``resolution`` means in :meth:`preprocess`; None for adapters that do not preprocess image files."""
     original_profile: OriginalModel | None = None
