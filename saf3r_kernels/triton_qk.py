@@ -31,7 +31,8 @@ def _rotate_half(x0, x1, Cos, Sin, pos, cols, ok, stride_t, D4: tl.constexpr):
     return x0 * c0 - x1 * s0, x1 * c1 + x0 * s1
 
 
-@triton.jit
+# Sizes that grow with S are not specialized on (Triton would compile a variant per divisibility by 16).
+@triton.jit(do_not_specialize=["stride_xb", "stride_ob", "stride_oh", "stride_pb", "H", "N"])
 def _norm_rope_kernel(
     X, Out, W, Bias, Cos, Sin, Pos,
     stride_xb, stride_xh, stride_xn, stride_ob, stride_oh, stride_on, stride_pb, stride_pn, stride_t,
@@ -107,7 +108,7 @@ def norm_rope(x: torch.Tensor, out_dtype: torch.dtype, norm: tuple | None = None
             raise ValueError(f"norm_rope: cos and sin must be [T, {d // 2}] with the same strides")
         if positions.shape[-2:] != (n, 2) or positions.shape[0] not in (1, b) or positions.stride(2) != 1:
             raise ValueError(f"norm_rope: positions must be [{b} or 1, {n}, 2], got {tuple(positions.shape)}")
-        pos_strides = (positions.stride(0) if positions.shape[0] == b else 0, positions.stride(1))
+        pos_strides = (positions.stride(0) if positions.shape[0] > 1 else 0, positions.stride(1))
         table_stride = cos.stride(0)
     else:
         cos = sin = positions = x  # any valid pointer; never read when ROPE is off
