@@ -40,8 +40,9 @@ def qk_prep() -> str:
 def fused_qk_prep(attn: nn.Module, cast_qk_to_v: bool = False) -> Callable | None:
     """``prep(q, k, pos, out_dtype) -> (q, k)``: ``rope(q_norm(q))`` and ``rope(k_norm(k))`` of ``attn``
     (``[B, H, N, D]``), each as one Triton kernel (:func:`saf3r_kernels.triton_qk.norm_rope`), in ``out_dtype``
-    (the attention's, v's dtype), with upstream's own RoPE tables in the dtype upstream builds them. None where it does not apply: no Triton, q/k norms
-    other than a LayerNorm over the head or Identity, a RoPE other than :data:`ROPE2D_TABLES`'s.
+    (the attention's, v's dtype), with upstream's own RoPE tables in the dtype upstream builds them. None where it
+    does not apply: no Triton, q/k norms other than a LayerNorm over the head or Identity, a RoPE other than
+    :data:`ROPE2D_TABLES`'s, a head dim other than 4 × a power of two.
 
     The same math as upstream's element-wise ops, in fp32 with one rounding at the end where upstream rounds after
     each op (under autocast upstream keeps fp32 q/k and SDPA casts them; π³ casts after the norm).
