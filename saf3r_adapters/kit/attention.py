@@ -17,7 +17,7 @@ HEAD_CHUNK_BYTES = 256 << 20
 
 def heads_per_chunk(num_heads: int, tokens: int, head_dim: int, batch: int = 1) -> int:
     """Heads prepared and attended together: as many as keep one chunk's fp32 q within :data:`HEAD_CHUNK_BYTES`
-    (at least 1), e.g. 4 of VGGT's 16 heads at 500 frames, all 16 at 100."""
+    (at least 1), e.g. 1 of VGGT's 16 heads at 500 frames of 518×518, 2 at 300, 7 at 100."""
     return max(1, min(num_heads, HEAD_CHUNK_BYTES // max(1, batch * tokens * head_dim * 4)))
 
 
