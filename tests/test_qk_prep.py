@@ -8,6 +8,8 @@ is imported), as in ``test_fast_kernels.py``; the child runs this file as a scri
 """
 from __future__ import annotations
 
+import contextlib
+import copy
 import json
 import os
 import subprocess
@@ -30,13 +32,31 @@ def _upstream_rope():
     return RotaryPositionEmbedding2D(frequency=100.0)
 
 
+class _RoundedRope:
+    """Upstream's RoPE in float64 on the tables it builds in ``dtype`` (π³ builds them in bf16)."""
+
+    def __init__(self, rope, dtype):
+        self.rope, self.dtype = rope, dtype
+
+    def __call__(self, tokens, pos):
+        cos, sin = self.rope._compute_frequency_components(tokens.shape[-1] // 2, int(pos.max()) + 1, tokens.device,
+                                                           self.dtype)
+        tables = {(tokens.shape[-1] // 2, int(pos.max()) + 1, tokens.device, tokens.dtype): (cos.double(),
+                                                                                          sin.double())}
+        saved, self.rope.frequency_cache = self.rope.frequency_cache, tables
+        try:
+            return self.rope(tokens, pos)
+        finally:
+            self.rope.frequency_cache = saved
+
+
 def _upstream_prep(x, norm, rope, pos):
     y = norm(x) if norm is not None else x
     return rope(y, pos) if rope is not None else y
 
 
 def _kernel_case(dtype, heads=3, tokens=37, head_dim=64, batch=2, with_norm=True, affine=True, with_rope=True,
-                 shared_pos=False, seed=0):
+                 shared_pos=False, table_dtype=torch.float32, seed=0):
     """(error, baseline error) of norm_rope on a strided q view of a qkv projection's output."""
     from saf3r_kernels import oracle, triton_qk
 
@@ -50,13 +70,19 @@ def _kernel_case(dtype, heads=3, tokens=37, head_dim=64, batch=2, with_norm=True
             norm.bias.copy_(torch.randn(head_dim, generator=gen))
     rope = _upstream_rope() if with_rope else None
     pos = torch.randint(0, 40, (1 if shared_pos else batch, tokens, 2), generator=gen)
+    norm64 = copy.deepcopy(norm).double() if norm is not None else None  # Module.double() converts in place
     with torch.no_grad():
-        exact = _upstream_prep(x.double(), norm.double() if norm is not None else None, rope, pos)
-        baseline = _upstream_prep(x.float(), norm.float() if norm is not None else None, rope, pos).to(dtype)
+        if table_dtype == torch.float32:
+            exact = _upstream_prep(x.double(), norm64, rope, pos)
+            baseline = _upstream_prep(x.float(), norm, rope, pos).to(dtype)
+        else:  # π³: q/k cast to bf16 after the norm, so upstream builds its tables and runs its RoPE in bf16
+            exact = _upstream_prep(x.double(), norm64, _RoundedRope(rope, table_dtype), pos)
+            baseline = _upstream_prep(_upstream_prep(x.float(), norm, None, pos).to(table_dtype), None, rope,
+                                      pos).to(dtype)
         rope_args = None
         if rope is not None:
             cos, sin = rope._compute_frequency_components(head_dim // 2, int(pos.max()) + 1, x.device,
-                                                          torch.float32)
+                                                          table_dtype)
             rope_args = (cos, sin, pos)
         norm_args = (norm.weight, norm.bias, norm.eps) if norm is not None else None
         out = triton_qk.norm_rope(x, dtype, norm_args, rope_args)
@@ -65,8 +91,11 @@ def _kernel_case(dtype, heads=3, tokens=37, head_dim=64, batch=2, with_norm=True
     return oracle.relative_error(out, exact), oracle.relative_error(baseline, exact)
 
 
-def _adapter_case(name):
-    """Relative change of a tiny model's outputs, all-dense patch, fused prep against upstream's (fp32)."""
+def _adapter_case(name, autocast=False):
+    """A tiny model patched with an all-dense profile, upstream's prep against fused. fp32: the relative change of
+    fused's outputs against upstream's. bf16 autocast (CPU's): ``(change, baseline change)`` of fused's and of
+    upstream's outputs against the fp32 forward, for the 2× rule (CPU autocast keeps layer_norm in bf16, so upstream
+    runs its RoPE in bf16 here, as it does for π³ on CUDA)."""
     import saf3r_adapters as saf3r
     from saf3r_adapters.testing import flatten_outputs, relative_change
     from saf3r_kernels import triton_qk
@@ -75,6 +104,8 @@ def _adapter_case(name):
     torch.manual_seed(0)
     model = adapter.tiny().eval()
     args, kwargs = adapter.example_inputs(model, 2, adapter.tiny_image_hw)
+    with torch.no_grad():
+        fp32 = flatten_outputs(model(*args, **kwargs))
     outputs, calls = {}, []
     norm_rope = triton_qk.norm_rope
 
@@ -86,15 +117,18 @@ def _adapter_case(name):
     try:
         for mode in ("upstream", "fused"):
             os.environ["SAF3R_QK_PREP"] = mode
-            with saf3r.patch(model, "dense", adapter=adapter), torch.no_grad():
+            context = torch.autocast("cpu", dtype=torch.bfloat16) if autocast else contextlib.nullcontext()
+            with saf3r.patch(model, "dense", adapter=adapter), torch.no_grad(), context:
                 outputs[mode] = flatten_outputs(model(*args, **kwargs))
     finally:
         triton_qk.norm_rope = norm_rope
         os.environ.pop("SAF3R_QK_PREP", None)
     if not calls:
         raise AssertionError(f"{name}: SAF3R_QK_PREP=fused did not run the fused kernel")
-    change = relative_change(outputs["fused"], outputs["upstream"])
-    return max(change.values())
+    if not autocast:
+        return max(relative_change(outputs["fused"], outputs["upstream"]).values())
+    return (max(relative_change(outputs["fused"], fp32).values()),
+            max(relative_change(outputs["upstream"], fp32).values()))
 
 
 def _interpreter_cases():
@@ -105,12 +139,16 @@ def _interpreter_cases():
             cases.append((f"norm_rope-n{tokens}-h{heads}-d{head_dim}-{tag}",
                           lambda dtype=dtype, n=tokens, h=heads, d=head_dim: _kernel_case(dtype, h, n, d), "2x"))
         for variant, kwargs in (("no-affine", {"affine": False}), ("no-norm", {"with_norm": False}),
-                                ("no-rope", {"with_rope": False}), ("shared-pos", {"shared_pos": True})):
+                                ("no-rope", {"with_rope": False}), ("shared-pos", {"shared_pos": True}),
+                                ("bf16-tables", {"table_dtype": torch.bfloat16})):
             cases.append((f"norm_rope-{variant}-{tag}", lambda dtype=dtype, kw=kwargs: _kernel_case(dtype, **kw),
                           "2x"))
     for name in FUSED_ADAPTERS:
         if name in get_registry().adapters and not get_registry().adapter(name).missing_upstream():
             cases.append((f"adapter-{name}-dense-fused", lambda name=name: _adapter_case(name), 1e-5))
+            if name != "pi3":  # π³'s camera head takes a determinant, which CPU autocast cannot do in bf16
+                cases.append((f"adapter-{name}-dense-fused-bf16-autocast",
+                              lambda name=name: _adapter_case(name, autocast=True), "2x"))
     return cases
 
 

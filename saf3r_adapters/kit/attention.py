@@ -68,13 +68,10 @@ def fused_qk_prep(attn: nn.Module, cast_qk_to_v: bool = False) -> Callable | Non
              out_dtype: torch.dtype) -> tuple[torch.Tensor, torch.Tensor]:
         rope_args = None
         if rope is not None and pos is not None:
-            # The dtype of the tokens upstream hands its RoPE, in which it builds its tables.
-            if cast_qk_to_v:
-                table_dtype = out_dtype
-            elif isinstance(attn.q_norm, nn.LayerNorm) and torch.is_autocast_enabled(q.device.type):
-                table_dtype = torch.float32  # autocast runs layer_norm in fp32
-            else:
-                table_dtype = q.dtype
+            # The dtype of the tokens upstream hands its RoPE, in which it builds its tables: after π³'s cast, v's;
+            # else what the norm returns under the caller's autocast (CUDA's runs layer_norm in fp32, the CPU's
+            # does not), found by norming one token.
+            table_dtype = out_dtype if cast_qk_to_v else attn.q_norm(q[:, :1, :1]).dtype
             cos, sin = tables(head_dim // 2, int(pos.max()) + 1, q.device, table_dtype)  # upstream's own cache
             rope_args = (cos, sin, pos)
 
