@@ -1,9 +1,9 @@
 """One global-attention layer of VGGT-1B (upstream ``Attention``: dim 1024, 16 heads, LayerNorm q/k norms, 2D RoPE),
-random-init, fp32 weights under bf16 autocast, at S frames of 37×37 patches + 5 special tokens: the q/k
-preparation (norms + RoPE) as upstream runs it and fused (``SAF3R_QK_PREP=fused``), alone and inside the whole
-layer (the patched forward with an all-dense attend, head chunks as saf3r runs them), with upstream's own forward
-beside them. Records median seconds (CUDA events, after a warm-up), peak allocated bytes, and the fused layer's
-output against upstream's. Usage, from the repo root on the GPU machine::
+random-init, fp32 weights under bf16 autocast, at S frames of 37×37 patches + 5 special tokens: the q/k preparation
+(norms + RoPE) as upstream runs it and fused (``SAF3R_QK_PREP=fused``), alone and inside the whole layer (the
+patched forward with an all-dense attend, head chunks as saf3r runs them), with upstream's own forward beside them.
+Records median seconds (wall clock around synchronized calls, after a warm-up), peak allocated bytes, and the fused
+layer's output against upstream's. Usage, from the repo root on the GPU machine::
 
     PYTHONPATH=.upstream python benchmarks/qk_prep_bench.py --out $OUT/qk_prep.json --frames 100 300 500
 
