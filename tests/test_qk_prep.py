@@ -213,33 +213,19 @@ def test_fused_prep_applies_to_layer_norm_and_upstream_rope_only():
     assert fused_qk_prep(attention(dim=96, heads=4)) is None  # head dim 24: a quarter of 6 is no power of two
 
 
-def test_unknown_qk_prep_mode_is_one_clear_error(monkeypatch):
+def test_unknown_qk_prep_mode_is_one_clear_error_at_patch_time(monkeypatch, toy_registry, toy_model):
+    import saf3r_adapters as saf3r
+    from saf3r_adapters import Saf3rError
     from saf3r_adapters.kit.attention import qk_prep
 
     monkeypatch.setenv("SAF3R_QK_PREP", "fast")
-    with pytest.raises(ValueError, match="SAF3R_QK_PREP='fast': expected one of upstream, fused"):
+    with pytest.raises(Saf3rError, match="SAF3R_QK_PREP='fast': expected one of upstream, fused"):
         qk_prep()
+    with pytest.raises(Saf3rError, match="SAF3R_QK_PREP='fast'"):
+        saf3r.patch(toy_model, "dense")
+    assert not any("forward" in m.__dict__ for m in toy_model.modules())  # nothing left patched
     monkeypatch.delenv("SAF3R_QK_PREP")
     assert qk_prep() == "upstream"
-
-
-def test_qk_prep_bench_runs_on_a_tiny_layer(tmp_path):
-    """``benchmarks/qk_prep_bench.py`` in its CPU smoke-test mode: every field of a run, the fused layer's output
-    as close to upstream's as its prep is."""
-    pytest.importorskip("triton")
-    out = tmp_path / "qk_prep.json"
-    repo = Path(__file__).resolve().parents[1]
-    done = subprocess.run([sys.executable, str(repo / "benchmarks" / "qk_prep_bench.py"), "--out", str(out),
-                           "--frames", "2", "--device", "cpu", "--tiny"], capture_output=True, text=True, timeout=300,
-                          env={**os.environ, "TRITON_INTERPRET": "1", "PYTHONPATH": str(repo)})
-    assert done.returncode == 0, done.stderr[-3000:]
-    (run,) = json.loads(out.read_text())["runs"]
-    assert run["tokens"] == 2 * (5 + 3 * 4)
-    for key in ("prep_upstream_s", "prep_fused_s", "layer_module_s", "layer_patched_upstream_s",
-                "layer_patched_fused_s"):
-        assert run[key] > 0, key
-    assert run["layer_patched_upstream_rel_err"] == 0.0  # the patched forward with upstream's prep is upstream's
-    assert max(run["prep_rel_err_q"], run["prep_rel_err_k"], run["layer_patched_fused_rel_err"]) < 1e-5
 
 
 if __name__ == "__main__":

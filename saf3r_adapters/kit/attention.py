@@ -7,6 +7,8 @@ from typing import TYPE_CHECKING, Callable
 import torch
 from torch import nn
 
+from saf3r_adapters.core.errors import Saf3rError
+
 if TYPE_CHECKING:  # the core's protocol; the core imports this kit for its default forward
     from saf3r_adapters.core.adapter import Attend
 
@@ -30,10 +32,10 @@ tables ``(dim, seq_len, device, dtype)``: VGGT's and DA3's, and π³'s PyTorch o
 
 
 def qk_prep() -> str:
-    """``$SAF3R_QK_PREP``, else ``upstream``."""
+    """``$SAF3R_QK_PREP``, else ``upstream``; another value is a :class:`Saf3rError`."""
     mode = os.environ.get("SAF3R_QK_PREP") or QK_PREPS[0]
     if mode not in QK_PREPS:
-        raise ValueError(f"SAF3R_QK_PREP={mode!r}: expected one of {', '.join(QK_PREPS)}")
+        raise Saf3rError(f"SAF3R_QK_PREP={mode!r}: expected one of {', '.join(QK_PREPS)}")
     return mode
 
 
@@ -98,6 +100,7 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
     (:func:`qk_prep`), on CUDA tensors the norms and RoPE of q and of k run as one kernel each
     (:func:`fused_qk_prep`).
     """
+    qk_prep()  # a bad $SAF3R_QK_PREP fails when the forward is built (at patch time), not inside a forward
     chunked = getattr(attend, "takes_head_chunks", False)
     fused: list = []  # fused_qk_prep's result, resolved at the first forward that asks for it (imports Triton)
 
