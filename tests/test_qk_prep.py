@@ -213,6 +213,22 @@ def test_fused_prep_applies_to_layer_norm_and_upstream_rope_only():
     assert fused_qk_prep(attention(dim=96, heads=4)) is None  # head dim 24: a quarter of 6 is no power of two
 
 
+@pytest.mark.parametrize("model_name", ["vggt", "pi3", "da3-giant"])
+def test_fused_prep_applies_to_every_global_layer_of_the_full_size_models(model_name):
+    """The full-size architectures (built on the meta device, no weights) take the fused path in every global
+    layer: it must not fall back silently on the models the benchmarks time."""
+    pytest.importorskip("triton")
+    from saf3r_adapters.kit.attention import fused_qk_prep
+
+    adapter = get_registry().adapter_for_model_name(model_name)
+    missing = adapter.missing_upstream()
+    if missing:
+        pytest.skip(f"{model_name}: upstream {', '.join(missing)} not installed")
+    model = adapter.build(model_name, "random", device="meta")
+    sites = adapter.global_sites(model)
+    assert sites and all(fused_qk_prep(site.module) is not None for site in sites)
+
+
 def test_unknown_qk_prep_mode_is_one_clear_error_at_patch_time(monkeypatch, toy_registry, toy_model):
     import saf3r_adapters as saf3r
     from saf3r_adapters import Saf3rError
