@@ -8,15 +8,12 @@ bf16 ``tl.dot`` is wrong). The child runs this file as a script and prints one J
 """
 from __future__ import annotations
 
-import json
 import os
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 import torch
 
+import interpreter_child
 from saf3r_kernels import (KINDS, AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelContext, OwnFrame,
                            QProbeTopK, Skip, Stride, TokenLayout, oracle, reference)
 
@@ -312,39 +309,15 @@ def _interpreter_cases():
     return cases
 
 
-def _run_interpreter_cases() -> None:
-    for name, run, bound in _interpreter_cases():
-        try:
-            value = run()
-            if bound == "2x":  # flash-attention's rule: within 2x the same-dtype baseline's error (+ fp32 eps)
-                value, baseline = value
-                bound = 2 * baseline + 1e-6
-            result = {"name": name, "value": value, "bound": bound}
-        except Exception as exc:  # reported to the parent test, which fails with the message
-            result = {"name": name, "error": f"{type(exc).__name__}: {exc}"}
-        print(json.dumps(result), flush=True)
-
-
 @pytest.fixture(scope="module")
 def interpreter_results():
-    pytest.importorskip("triton", reason="Triton kernels need triton (pip install 'saf3r[fast]')")
-    env = {**os.environ, "TRITON_INTERPRET": "1"}
-    proc = subprocess.run([sys.executable, str(Path(__file__).resolve())], env=env, capture_output=True, text=True,
-                          timeout=600)
-    if proc.returncode != 0:
-        pytest.fail(f"interpreter child failed ({proc.returncode}):\n{proc.stderr[-4000:]}")
-    return {r["name"]: r for r in map(json.loads, proc.stdout.splitlines())}
+    return interpreter_child.child_results(__file__)
 
 
 @pytest.mark.parametrize("name", [name for name, _, _ in _interpreter_cases()])
 def test_triton_kernel_under_interpreter(interpreter_results, name):
-    assert name in interpreter_results, f"case {name} did not run (cases: {sorted(interpreter_results)})"
-    result = interpreter_results[name]
-    assert "error" not in result, result.get("error")
-    assert result["value"] <= result["bound"], f"{name}: {result['value']:.3g} > {result['bound']:.3g}"
+    interpreter_child.check(interpreter_results, name)
 
 
 if __name__ == "__main__":
-    if os.environ.get("TRITON_INTERPRET") != "1":
-        sys.exit("run with TRITON_INTERPRET=1 (the pytest tests do)")
-    _run_interpreter_cases()
+    interpreter_child.run_cases(_interpreter_cases())

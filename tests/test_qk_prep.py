@@ -4,22 +4,19 @@ upstream's fp32 math cast to the same dtype, + 1e-6), over a grid of shapes, nor
 registered adapter whose attention it applies to, patched with an all-dense profile, fused against upstream's prep.
 
 The kernel runs under the Triton interpreter in one child process (``TRITON_INTERPRET=1`` must be set before Triton
-is imported), as in ``test_fast_kernels.py``; the child runs this file as a script and prints one JSON line per case.
+is imported), through ``interpreter_child.py`` as ``test_fast_kernels.py`` does.
 """
 from __future__ import annotations
 
 import contextlib
 import copy
-import json
 import os
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 import torch
 from torch import nn
 
+import interpreter_child
 from saf3r_adapters.core.registry import get_registry
 
 FUSED_ADAPTERS = ("vggt", "pi3", "da3")
@@ -152,37 +149,14 @@ def _interpreter_cases():
     return cases
 
 
-def _run_interpreter_cases() -> None:
-    for name, run, bound in _interpreter_cases():
-        try:
-            value = run()
-            if bound == "2x":
-                value, baseline = value
-                bound = 2 * baseline + 1e-6
-            result = {"name": name, "value": value, "bound": bound}
-        except Exception as exc:  # reported to the parent test, which fails with the message
-            result = {"name": name, "error": f"{type(exc).__name__}: {exc}"}
-        print(json.dumps(result), flush=True)
-
-
 @pytest.fixture(scope="module")
 def interpreter_results():
-    pytest.importorskip("triton", reason="Triton kernels need triton (pip install 'saf3r[fast]')")
-    env = {**os.environ, "TRITON_INTERPRET": "1"}
-    proc = subprocess.run([sys.executable, str(Path(__file__).resolve())], env=env, capture_output=True, text=True,
-                          timeout=600, cwd=Path(__file__).resolve().parent)
-    if proc.returncode != 0:
-        pytest.fail(f"interpreter child failed ({proc.returncode}):\n{proc.stderr[-4000:]}")
-    # Upstream prints to stdout too (π³: "Warning, cannot find cuda-compiled version of RoPE2D ..."): JSON lines only.
-    return {r["name"]: r for r in map(json.loads, (line for line in proc.stdout.splitlines() if line.startswith("{")))}
+    return interpreter_child.child_results(__file__)
 
 
 @pytest.mark.parametrize("name", [name for name, _, _ in _interpreter_cases()])
 def test_fused_qk_prep_under_interpreter(interpreter_results, name):
-    assert name in interpreter_results, f"case {name} did not run (cases: {sorted(interpreter_results)})"
-    result = interpreter_results[name]
-    assert "error" not in result, result.get("error")
-    assert result["value"] <= result["bound"], f"{name}: {result['value']:.3g} > {result['bound']:.3g}"
+    interpreter_child.check(interpreter_results, name)
 
 
 def test_fused_prep_applies_to_layer_norm_and_upstream_rope_only():
@@ -245,6 +219,4 @@ def test_unknown_qk_prep_mode_is_one_clear_error_at_patch_time(monkeypatch, toy_
 
 
 if __name__ == "__main__":
-    if os.environ.get("TRITON_INTERPRET") != "1":
-        sys.exit("run with TRITON_INTERPRET=1 (the pytest tests do)")
-    _run_interpreter_cases()
+    interpreter_child.run_cases(_interpreter_cases())
