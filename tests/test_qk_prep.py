@@ -10,7 +10,11 @@ from __future__ import annotations
 
 import contextlib
 import copy
+import json
 import os
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 import torch
@@ -216,6 +220,25 @@ def test_unknown_qk_prep_mode_is_one_clear_error_at_patch_time(monkeypatch, toy_
     assert not any("forward" in m.__dict__ for m in toy_model.modules())  # nothing left patched
     monkeypatch.delenv("SAF3R_QK_PREP")
     assert qk_prep() == "upstream"
+
+
+def test_qk_prep_bench_runs_on_a_tiny_layer(tmp_path):
+    """``benchmarks/qk_prep_bench.py`` in its CPU smoke-test mode: every field of a run, the fused layer's output
+    as close to upstream's as its prep is."""
+    pytest.importorskip("triton")
+    out = tmp_path / "qk_prep.json"
+    repo = Path(__file__).resolve().parents[1]
+    done = subprocess.run([sys.executable, str(repo / "benchmarks" / "qk_prep_bench.py"), "--out", str(out),
+                           "--frames", "2", "--device", "cpu", "--tiny"], capture_output=True, text=True, timeout=300,
+                          env={**os.environ, "TRITON_INTERPRET": "1", "PYTHONPATH": str(repo)})
+    assert done.returncode == 0, done.stderr[-3000:]
+    (run,) = json.loads(out.read_text())["runs"]
+    assert run["tokens"] == 2 * (5 + 3 * 4)
+    for key in ("prep_upstream_s", "prep_fused_s", "layer_module_s", "layer_patched_upstream_s",
+                "layer_patched_fused_s"):
+        assert run[key] > 0, key
+    assert run["layer_patched_upstream_rel_err"] == 0.0  # the patched forward with upstream's prep is upstream's
+    assert max(run["prep_rel_err_q"], run["prep_rel_err_k"], run["layer_patched_fused_rel_err"]) < 1e-5
 
 
 if __name__ == "__main__":
