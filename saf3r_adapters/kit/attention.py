@@ -40,11 +40,13 @@ def qk_prep() -> str:
 
 
 def fused_qk_prep(attn: nn.Module, cast_qk_to_v: bool = False) -> Callable | None:
-    """``prep(q, k, pos, out_dtype) -> (q, k)``: ``rope(q_norm(q))`` and ``rope(k_norm(k))`` of ``attn``
-    (``[B, H, N, D]``), each as one Triton kernel (:func:`saf3r_kernels.triton_qk.norm_rope`), in ``out_dtype``
-    (the attention's, v's dtype), with upstream's own RoPE tables in the dtype upstream builds them. None where it
-    does not apply: no Triton, q/k norms other than a LayerNorm over the head or Identity, a RoPE other than
-    :data:`ROPE2D_TABLES`'s, a head dim other than 4 × a power of two.
+    """``prep(pos, out_dtype, like)``, which looks up the RoPE tables once for a forward's positions (q's or k's
+    tensor ``like`` gives the device and, normed, the dtype) and returns ``(q, k) -> (q, k)``: ``rope(q_norm(q))``
+    and ``rope(k_norm(k))`` of ``attn`` (``[B, H, N, D]``, any chunk of heads), each as one Triton kernel
+    (:func:`saf3r_kernels.triton_qk.norm_rope`), in ``out_dtype`` (the attention's, v's dtype), with upstream's own
+    RoPE tables in the dtype upstream builds them. None where it does not apply: no Triton, q/k norms other than a
+    LayerNorm over the head or Identity, a RoPE other than :data:`ROPE2D_TABLES`'s, a head dim other than 4 × a
+    power of two.
 
     The same math as upstream's element-wise ops, in fp32 with one rounding at the end where upstream rounds after
     each op (under autocast upstream keeps fp32 q/k and SDPA casts them; π³ casts after the norm).
@@ -66,22 +68,21 @@ def fused_qk_prep(attn: nn.Module, cast_qk_to_v: bool = False) -> Callable | Non
             or head_dim % 4 or quarter & (quarter - 1):
         return None
 
-    def prep(q: torch.Tensor, k: torch.Tensor, pos: torch.Tensor | None,
-             out_dtype: torch.dtype) -> tuple[torch.Tensor, torch.Tensor]:
+    def prep(pos: torch.Tensor | None, out_dtype: torch.dtype, like: torch.Tensor) -> Callable:
         rope_args = None
         if rope is not None and pos is not None:
             # The dtype of the tokens upstream hands its RoPE, in which it builds its tables: after π³'s cast, v's;
             # else what the norm returns under the caller's autocast (CUDA's runs layer_norm in fp32, the CPU's
             # does not), found by norming one token.
-            table_dtype = out_dtype if cast_qk_to_v else attn.q_norm(q[:, :1, :1]).dtype
-            cos, sin = tables(head_dim // 2, int(pos.max()) + 1, q.device, table_dtype)  # upstream's own cache
+            table_dtype = out_dtype if cast_qk_to_v else attn.q_norm(like[:, :1, :1]).dtype
+            cos, sin = tables(head_dim // 2, int(pos.max()) + 1, like.device, table_dtype)  # upstream's own cache
             rope_args = (cos, sin, pos)
 
         def one(x, norm):
             norm_args = (norm.weight, norm.bias, norm.eps) if isinstance(norm, nn.LayerNorm) else None
             return triton_qk.norm_rope(x, out_dtype, norm_args, rope_args)
 
-        return one(q, attn.q_norm), one(k, attn.k_norm)
+        return lambda q, k: (one(q, attn.q_norm), one(k, attn.k_norm))
 
     return prep
 
@@ -113,13 +114,16 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
         qkv = attn.qkv(x).reshape(b, n, 3, heads, head_dim).permute(2, 0, 3, 1, 4)
         q_all, k_all, v = qkv.unbind(0)
         rope = getattr(attn, "rope", None)
+        fused_prep = None
+        if (x.is_cuda or _interpreting()) and qk_prep() == "fused":
+            if not fused:
+                fused.append(fused_qk_prep(attn, cast_qk_to_v))
+            if fused[0] is not None:  # the tables once per forward, not per head chunk
+                fused_prep = fused[0](pos, v.dtype, q_all)
 
         def prepare(q, k):
-            if (q.is_cuda or _interpreting()) and qk_prep() == "fused":
-                if not fused:
-                    fused.append(fused_qk_prep(attn, cast_qk_to_v))
-                if fused[0] is not None:
-                    return fused[0](q, k, pos, v.dtype)
+            if fused_prep is not None:
+                return fused_prep(q, k)
             q, k = attn.q_norm(q), attn.k_norm(k)
             if cast_qk_to_v:
                 q, k = q.to(v.dtype), k.to(v.dtype)
