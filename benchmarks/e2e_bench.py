@@ -542,6 +542,8 @@ def environment(args) -> dict:
 
 # ---- command line -------------------------------------------------------------------------------------------------
 def parse_args(argv=None):
+    from saf3r_adapters.kit.attention import QK_PREPS
+
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", type=Path, help="JSON file to write (the PNG goes next to it)")
@@ -555,7 +557,7 @@ def parse_args(argv=None):
                         help="the saf3r configurations' profiles: SPEC a path ({model} is replaced by the model "
                              "name), a built-in name or uniform:KIND,param=value; SPEC runs as the configuration "
                              f"saf3r, LABEL=SPEC as saf3r-LABEL, all in one process (default: {SEED_PROFILE})")
-    parser.add_argument("--qk-prep", nargs="+", default=["upstream"], choices=["upstream", "fused"],
+    parser.add_argument("--qk-prep", nargs="+", default=[QK_PREPS[0]], choices=QK_PREPS,
                         help="q/k preparation of the patched configurations (SAF3R_QK_PREP); several: each patched "
                              "configuration once per mode, the later ones labelled LABEL+MODE")
     parser.add_argument("--sparsity", nargs="*", type=float, help="uniform-stride sparsity targets (default "
