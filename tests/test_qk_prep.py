@@ -14,6 +14,7 @@ import json
 import os
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
 import pytest
@@ -205,6 +206,59 @@ def test_fused_prep_applies_to_every_global_layer_of_the_full_size_models(model_
     model = adapter.build(model_name, "random", device="meta")
     sites = adapter.global_sites(model)
     assert sites and all(fused_qk_prep(site.module) is not None for site in sites)
+
+
+def test_fused_prep_that_cannot_run_warns_once_and_runs_upstream(monkeypatch):
+    """``SAF3R_QK_PREP=fused`` on CPU tensors (no interpreter), or on an attention whose norms the kernel does not
+    reproduce: upstream's ops run (bitwise the module's output) and one warning per reason says so."""
+    from torch.nn.functional import scaled_dot_product_attention as sdpa
+
+    from saf3r_adapters.kit import attention as kit_attention
+
+    monkeypatch.delenv("TRITON_INTERPRET", raising=False)
+    monkeypatch.setattr(kit_attention, "_WARNED", set())
+    monkeypatch.setenv("SAF3R_QK_PREP", "fused")
+
+    def attention(norm):
+        torch.manual_seed(0)
+        attn = nn.Module()
+        attn.qkv, attn.num_heads, attn.proj = nn.Linear(32, 96), 2, nn.Linear(32, 32)
+        attn.q_norm, attn.k_norm, attn.proj_drop, attn.attn_drop = norm(16), norm(16), nn.Identity(), nn.Dropout(0.0)
+        attn.rope = _upstream_rope()
+        return attn.eval()
+
+    def upstream_output(attn, x, pos):
+        b, n, c = x.shape
+        q, k, v = attn.qkv(x).reshape(b, n, 3, 2, 16).permute(2, 0, 3, 1, 4).unbind(0)
+        q, k = attn.rope(attn.q_norm(q), pos), attn.rope(attn.k_norm(k), pos)
+        return attn.proj(sdpa(q, k, v).transpose(1, 2).reshape(b, n, c))
+
+    x = torch.randn(1, 12, 32)
+    pos = torch.stack(torch.meshgrid(torch.arange(3), torch.arange(4), indexing="ij"), -1).reshape(1, 12, 2)
+    attn = attention(nn.LayerNorm)
+    forward = kit_attention.dinov2_attention_forward(attn, sdpa)
+    with pytest.warns(UserWarning, match=r"SAF3R_QK_PREP=fused: upstream's q/k preparation runs instead \(the "
+                                         r"inputs are not on a CUDA device\)"):
+        out = forward(x, pos)
+    torch.testing.assert_close(out, upstream_output(attn, x, pos), rtol=0, atol=0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        forward(x, pos)  # once per reason
+
+    class RMSNorm(nn.Module):  # not a LayerNorm: not what the kernel reproduces
+        def __init__(self, dim):
+            super().__init__()
+            self.weight = nn.Parameter(torch.ones(dim))
+
+        def forward(self, t):
+            return t * torch.rsqrt(t.square().mean(-1, keepdim=True) + 1e-6) * self.weight
+
+    pytest.importorskip("triton")
+    monkeypatch.setenv("TRITON_INTERPRET", "1")  # the forward's device test passes; the kernel is never reached
+    attn = attention(RMSNorm)
+    with pytest.warns(UserWarning, match="Module's q/k norms, RoPE or head dim are not ones the kernel reproduces"):
+        out = kit_attention.dinov2_attention_forward(attn, sdpa)(x, pos)
+    torch.testing.assert_close(out, upstream_output(attn, x, pos), rtol=0, atol=0)
 
 
 def test_unknown_qk_prep_mode_is_one_clear_error_at_patch_time(monkeypatch, toy_registry, toy_model):

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import os
+import warnings
 from typing import TYPE_CHECKING, Callable
 
 import torch
@@ -115,11 +116,17 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
         q_all, k_all, v = qkv.unbind(0)
         rope = getattr(attn, "rope", None)
         fused_prep = None
-        if (x.is_cuda or _interpreting()) and qk_prep() == "fused":
-            if not fused:
-                fused.append(fused_qk_prep(attn, cast_qk_to_v))
-            if fused[0] is not None:  # the tables once per forward, not per head chunk
-                fused_prep = fused[0](pos, v.dtype, q_all)
+        if qk_prep() == "fused":
+            if not (x.is_cuda or _interpreting()):
+                _upstream_prep_instead("the inputs are not on a CUDA device")
+            else:
+                if not fused:
+                    fused.append(fused_qk_prep(attn, cast_qk_to_v))
+                if fused[0] is None:
+                    _upstream_prep_instead(f"{type(attn).__name__}'s q/k norms, RoPE or head dim are not ones the "
+                                           "kernel reproduces")
+                else:  # the tables once per forward, not per head chunk
+                    fused_prep = fused[0](pos, v.dtype, q_all)
 
         def prepare(q, k):
             if fused_prep is not None:
@@ -148,6 +155,16 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
         return attn.proj_drop(attn.proj(out))
 
     return forward
+
+
+_WARNED: set[str] = set()
+
+
+def _upstream_prep_instead(reason: str) -> None:
+    # Once per reason and process: a user who asked for the fused prep learns that it did not run, and why.
+    if reason not in _WARNED:
+        _WARNED.add(reason)
+        warnings.warn(f"SAF3R_QK_PREP=fused: upstream's q/k preparation runs instead ({reason})", stacklevel=3)
 
 
 def _interpreting() -> bool:
