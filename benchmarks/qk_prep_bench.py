@@ -1,7 +1,8 @@
-"""One global-attention layer of VGGT-1B (upstream ``Attention``: dim 1024, 16 heads, LayerNorm q/k norms, 2D RoPE),
-random-init, fp32 weights under bf16 autocast, at S frames of 37×37 patches + 5 special tokens: the q/k preparation
+"""One attention layer of VGGT-1B (upstream ``Attention``: dim 1024, 16 heads, LayerNorm q/k norms, 2D RoPE),
+random-init, fp32 weights under bf16 autocast, at S frames of 37×37 patches + 5 special tokens, as a global layer
+(one ``[1, S·P, C]`` sequence, a head chunk at a time) and as a frame-local one (``[S, P, C]``): the q/k preparation
 (norms + RoPE) as upstream runs it and fused (``SAF3R_QK_PREP=fused``), alone and inside the whole layer (the
-patched forward with an all-dense attend, head chunks as saf3r runs them), with upstream's own forward beside them.
+patched forward with an all-dense attend), with upstream's own forward beside them.
 Records median seconds (wall clock around synchronized calls, after a warm-up), peak allocated bytes, and the fused
 layer's output against upstream's. Usage, from the repo root on the GPU machine::
 
@@ -65,6 +66,55 @@ def timed(fn, sync, max_reps: int = 10, budget_s: float = 2.0) -> float:
     return statistics.median(times)
 
 
+def measure(row, layer, frames, attn, prep, patched, grid, dim, heads, device, sync, autocast) -> None:
+    """Fill ``row`` for one layer at ``frames``: ``global``, all tokens in one sequence ``[1, S·P, C]`` attended
+    a head chunk at a time as saf3r's index layers do; ``frame``, each frame its own sequence ``[S, P, C]``, all heads
+    at once (saf3r's frame-local forward)."""
+    from saf3r_adapters.kit.attention import heads_per_chunk
+
+    cuda = device.type == "cuda"
+    pos = positions(frames, grid, SPECIAL, device)
+    if layer == "frame":
+        pos = pos.reshape(frames, -1, 2)
+    b, n = pos.shape[:2]
+    row["tokens"] = b * n
+    with torch.inference_mode(), autocast:
+        x = torch.randn(b, n, dim, device=device)
+        qkv = attn.qkv(x).reshape(b, n, 3, heads, dim // heads).permute(2, 0, 3, 1, 4)
+        step = heads_per_chunk(heads, n, dim // heads, b) if layer == "global" else heads
+        chunk = slice(0, step)
+        q, k, v = qkv[0][:, chunk], qkv[1][:, chunk], qkv[2][:, chunk]
+
+        def upstream_prep():
+            return attn.rope(attn.q_norm(q), pos), attn.rope(attn.k_norm(k), pos)
+
+        row["heads_per_chunk"] = step
+        row["prep_upstream_s"] = timed(upstream_prep, sync) * heads / step
+        fused = prep(pos, v.dtype, q)  # the RoPE tables, once per layer in the patched forward
+        row["prep_fused_s"] = timed(lambda: fused(q, k), sync) * heads / step
+        qu, ku = upstream_prep()
+        qf, kf = fused(q, k)
+        row["prep_rel_err_q"] = ((qf.float() - qu.float()).norm() / qu.float().norm()).item()
+        row["prep_rel_err_k"] = ((kf.float() - ku.float()).norm() / ku.float().norm()).item()
+        del qkv, q, k, v, qu, ku, qf, kf
+        outputs = {}
+        for mode, fn in (("module", lambda: attn(x, pos=pos)), ("patched_upstream", lambda: patched(x, pos)),
+                         ("patched_fused", lambda: patched(x, pos))):
+            os.environ["SAF3R_QK_PREP"] = "fused" if mode == "patched_fused" else "upstream"
+            if cuda:
+                torch.cuda.empty_cache()
+                torch.cuda.reset_peak_memory_stats(device)
+                before = torch.cuda.memory_allocated(device)
+            row[f"layer_{mode}_s"] = timed(fn, sync, max_reps=5)
+            if cuda:
+                row[f"layer_{mode}_peak_bytes_above_input"] = torch.cuda.max_memory_allocated(device) - before
+            outputs[mode] = fn().float()
+        os.environ.pop("SAF3R_QK_PREP", None)
+        ref = outputs["module"]
+        for mode in ("patched_upstream", "patched_fused"):
+            row[f"layer_{mode}_rel_err"] = ((outputs[mode] - ref).norm() / ref.norm()).item()
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--out", type=Path, required=True)
@@ -72,7 +122,7 @@ def main(argv=None) -> int:
     parser.add_argument("--device", default="cuda")
     parser.add_argument("--tiny", action="store_true", help="dim 64, 2 heads of 32, a 3×4 grid (CPU smoke test)")
     args = parser.parse_args(argv)
-    from saf3r_adapters.kit.attention import dinov2_attention_forward, fused_qk_prep, heads_per_chunk
+    from saf3r_adapters.kit.attention import dinov2_attention_forward, fused_qk_prep
 
     device = torch.device(args.device)
     dim, heads, grid = (64, 2, (3, 4)) if args.tiny else (1024, 16, PATCH_GRID)
@@ -95,53 +145,19 @@ def main(argv=None) -> int:
     results = {"benchmark": "qk_prep_bench", "attention": source, "dim": dim, "heads": heads, "grid": list(grid),
                "special_tokens": SPECIAL, "dtype": "bf16 autocast, fp32 weights" if cuda else "fp32",
                "pytorch_cuda_alloc_conf": os.environ.get("PYTORCH_CUDA_ALLOC_CONF"), **card(device), "runs": []}
+    frame_attention = dinov2_attention_forward(attn, lambda q, k, v: F.scaled_dot_product_attention(q, k, v))
     for frames in args.frames:
-        pos = positions(frames, grid, SPECIAL, device)
-        n = pos.shape[1]
-        row = {"frames": frames, "tokens": n}
-        try:
-            with torch.inference_mode(), autocast:
-                x = torch.randn(1, n, dim, device=device)
-                qkv = attn.qkv(x).reshape(1, n, 3, heads, dim // heads).permute(2, 0, 3, 1, 4)
-                step = heads_per_chunk(heads, n, dim // heads)
-                chunk = slice(0, step)
-                q, k, v = qkv[0][:, chunk], qkv[1][:, chunk], qkv[2][:, chunk]
-
-                def upstream_prep():
-                    return attn.rope(attn.q_norm(q), pos), attn.rope(attn.k_norm(k), pos)
-
-                row["heads_per_chunk"] = step
-                row["prep_upstream_s"] = timed(upstream_prep, sync) * heads / step
-                fused = prep(pos, v.dtype, q)  # the RoPE tables, once per layer in the patched forward
-                row["prep_fused_s"] = timed(lambda: fused(q, k), sync) * heads / step
-                qu, ku = upstream_prep()
-                qf, kf = fused(q, k)
-                row["prep_rel_err_q"] = ((qf.float() - qu.float()).norm() / qu.float().norm()).item()
-                row["prep_rel_err_k"] = ((kf.float() - ku.float()).norm() / ku.float().norm()).item()
-                del qkv, q, k, v, qu, ku, qf, kf
-                outputs = {}
-                for mode, fn in (("module", lambda: attn(x, pos=pos)), ("patched_upstream", lambda: patched(x, pos)),
-                                 ("patched_fused", lambda: patched(x, pos))):
-                    os.environ["SAF3R_QK_PREP"] = "fused" if mode == "patched_fused" else "upstream"
-                    if cuda:
-                        torch.cuda.empty_cache()
-                        torch.cuda.reset_peak_memory_stats(device)
-                        before = torch.cuda.memory_allocated(device)
-                    row[f"layer_{mode}_s"] = timed(fn, sync, max_reps=5)
-                    if cuda:
-                        row[f"layer_{mode}_peak_bytes_above_input"] = torch.cuda.max_memory_allocated(device) - before
-                    outputs[mode] = fn().float()
-                os.environ.pop("SAF3R_QK_PREP", None)
-                ref = outputs["module"]
-                for mode in ("patched_upstream", "patched_fused"):
-                    row[f"layer_{mode}_rel_err"] = ((outputs[mode] - ref).norm() / ref.norm()).item()
-                del outputs, ref, x
-        except torch.OutOfMemoryError as exc:
-            row["error"] = f"out of memory: {str(exc).splitlines()[0]}"
-        results["runs"].append(row)
-        print(json.dumps(row), flush=True)
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(json.dumps(results, indent=1))
+        for layer in ("global", "frame"):
+            row = {"layer": layer, "frames": frames}
+            try:
+                measure(row, layer, frames, attn, prep, patched if layer == "global" else frame_attention, grid, dim,
+                        heads, device, sync, autocast)
+            except torch.OutOfMemoryError as exc:
+                row["error"] = f"out of memory: {str(exc).splitlines()[0]}"
+            results["runs"].append(row)
+            print(json.dumps(row), flush=True)
+            args.out.parent.mkdir(parents=True, exist_ok=True)
+            args.out.write_text(json.dumps(results, indent=1))
     return 0
 
 

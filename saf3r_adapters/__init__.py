@@ -14,7 +14,8 @@ from saf3r_adapters.core.hookspecs import hookimpl
 # plugins' entry-point modules, which need only `hookimpl`, start without it.
 _LAZY = {
     "Adapter": ".core.adapter", "Anchor": ".core.adapter", "AttnSite": ".core.adapter", "DinoTap": ".core.adapter",
-    "OriginalModel": ".core.adapter", "ResolutionSetting": ".core.adapter", "HubAdapter": ".kit.hub_adapter",
+    "OriginalModel": ".core.adapter", "ResolutionSetting": ".core.adapter", "frame_attention_sites": ".core.adapter",
+    "HubAdapter": ".kit.hub_adapter",
     "HeadParallel": ".running.parallel",
     "builtin_profiles": ".core.loading", "load_profile": ".core.loading", "uniform_profile": ".core.loading",
     "PatchHandle": ".core.patching", "patch": ".core.patching", "Profile": ".core.profile",

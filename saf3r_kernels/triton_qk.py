@@ -32,16 +32,19 @@ def _rotate_half(x0, x1, Cos, Sin, pos, cols, ok, stride_t, D4: tl.constexpr):
 
 
 # Sizes that grow with S are not specialized on (Triton would compile a variant per divisibility by 16).
-@triton.jit(do_not_specialize=["stride_xb", "stride_ob", "stride_oh", "stride_pb", "H", "N"])
+@triton.jit(do_not_specialize=["stride_xb", "stride_ob", "stride_oh", "stride_pb", "H", "N", "row_blocks"])
 def _norm_rope_kernel(
     X, Out, W, Bias, Cos, Sin, Pos,
     stride_xb, stride_xh, stride_xn, stride_ob, stride_oh, stride_on, stride_pb, stride_pn, stride_t,
-    H, N, eps,
+    H, N, row_blocks, eps,
     D4: tl.constexpr, BN: tl.constexpr, NORM: tl.constexpr, WEIGHT: tl.constexpr, BIAS: tl.constexpr,
     ROPE: tl.constexpr,
 ):
-    rows = (tl.program_id(0) * BN + tl.arange(0, BN)).to(tl.int64)
-    bh = tl.program_id(1).to(tl.int64)
+    # One grid axis (up to 2**31 - 1 programs): a second axis over B·H would stop at 65535, which frame-local
+    # attention ([B·S, H, P, D]) reaches at 4096 frames of 16 heads. A head's row blocks are consecutive programs.
+    pid = tl.program_id(0).to(tl.int64)
+    bh = pid // row_blocks
+    rows = (pid % row_blocks) * BN + tl.arange(0, BN)
     b, h = bh // H, bh % H
     ok = rows < N
     cols = tl.arange(0, D4)
@@ -114,10 +117,11 @@ def norm_rope(x: torch.Tensor, out_dtype: torch.dtype, norm: tuple | None = None
         cos = sin = positions = x  # any valid pointer; never read when ROPE is off
         pos_strides, table_stride = (0, 0), 0
     any_ptr = x
-    _norm_rope_kernel[(triton.cdiv(n, ROWS_PER_PROGRAM), b * h)](
+    row_blocks = triton.cdiv(n, ROWS_PER_PROGRAM)
+    _norm_rope_kernel[(row_blocks * b * h,)](
         x, out, weight if weight is not None else any_ptr, bias if bias is not None else any_ptr, cos, sin,
         positions, x.stride(0), x.stride(1), x.stride(2), out.stride(0), out.stride(1), out.stride(2),
-        *pos_strides, table_stride, h, n, float(eps),
+        *pos_strides, table_stride, h, n, row_blocks, float(eps),
         D4=d // 4, BN=ROWS_PER_PROGRAM, NORM=norm is not None, WEIGHT=weight is not None, BIAS=bias is not None,
         ROPE=rope is not None, **({} if _INTERPRET else {"num_warps": 4, "num_stages": 1}),
     )

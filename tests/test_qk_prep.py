@@ -120,13 +120,18 @@ def _adapter_case(name, autocast=False):
         for mode in ("upstream", "fused"):
             os.environ["SAF3R_QK_PREP"] = mode
             context = torch.autocast("cpu", dtype=torch.bfloat16) if autocast else contextlib.nullcontext()
-            with saf3r.patch(model, "dense", adapter=adapter), torch.no_grad(), context:
+            with saf3r.patch(model, "dense", adapter=adapter) as handle, torch.no_grad(), context:
                 outputs[mode] = flatten_outputs(model(*args, **kwargs))
+                if mode == "upstream" and calls:
+                    raise AssertionError(f"{name}: SAF3R_QK_PREP=upstream ran the fused kernel")
+                sites = [*handle.sites, *handle.frame_sites]
     finally:
         triton_qk.norm_rope = norm_rope
         os.environ.pop("SAF3R_QK_PREP", None)
-    if not calls:
-        raise AssertionError(f"{name}: SAF3R_QK_PREP=fused did not run the fused kernel")
+    # q and k of every global and every frame-local attention module, once each
+    if len(calls) != 2 * len(sites) or not handle.frame_sites:
+        raise AssertionError(f"{name}: SAF3R_QK_PREP=fused ran the fused kernel {len(calls)} times for "
+                             f"{len(handle.sites)} global and {len(handle.frame_sites)} frame-local modules")
     if not autocast:
         return max(relative_change(outputs["fused"], outputs["upstream"]).values())
     return (max(relative_change(outputs["fused"], fp32).values()),
@@ -195,7 +200,7 @@ def test_fused_prep_applies_to_layer_norm_and_upstream_rope_only():
 @pytest.mark.parametrize("model_name", ["vggt", "pi3", "da3-giant"])
 def test_fused_prep_applies_to_every_global_layer_of_the_full_size_models(model_name):
     """The full-size architectures (built on the meta device, no weights) take the fused path in every global
-    layer: it must not fall back silently on the models the benchmarks time."""
+    and frame-local attention layer: it must not fall back silently on the models the benchmarks time."""
     pytest.importorskip("triton")
     from saf3r_adapters.kit.attention import fused_qk_prep
 
@@ -206,6 +211,9 @@ def test_fused_prep_applies_to_every_global_layer_of_the_full_size_models(model_
     model = adapter.build(model_name, "random", device="meta")
     sites = adapter.global_sites(model)
     assert sites and all(fused_qk_prep(site.module) is not None for site in sites)
+    # and every frame-local block between them (VGGT 24, π³ 18, DA3-Giant 13: its blocks from alt_start, even)
+    frame_blocks = adapter.timing_regions(model)["frame_blocks"]
+    assert [site.module for site in adapter.frame_sites(model)] == [block.attn for block in frame_blocks]
 
 
 def test_fused_prep_that_cannot_run_warns_once_and_runs_upstream(monkeypatch):
@@ -286,13 +294,15 @@ def test_qk_prep_bench_runs_on_a_tiny_layer(tmp_path):
                            "--frames", "2", "--device", "cpu", "--tiny"], capture_output=True, text=True, timeout=300,
                           env={**os.environ, "TRITON_INTERPRET": "1", "PYTHONPATH": str(repo)})
     assert done.returncode == 0, done.stderr[-3000:]
-    (run,) = json.loads(out.read_text())["runs"]
-    assert run["tokens"] == 2 * (5 + 3 * 4)
-    for key in ("prep_upstream_s", "prep_fused_s", "layer_module_s", "layer_patched_upstream_s",
-                "layer_patched_fused_s"):
-        assert run[key] > 0, key
-    assert run["layer_patched_upstream_rel_err"] == 0.0  # the patched forward with upstream's prep is upstream's
-    assert max(run["prep_rel_err_q"], run["prep_rel_err_k"], run["layer_patched_fused_rel_err"]) < 1e-5
+    runs = json.loads(out.read_text())["runs"]
+    assert [run["layer"] for run in runs] == ["global", "frame"]
+    for run in runs:
+        assert run["tokens"] == 2 * (5 + 3 * 4)
+        for key in ("prep_upstream_s", "prep_fused_s", "layer_module_s", "layer_patched_upstream_s",
+                    "layer_patched_fused_s"):
+            assert run[key] > 0, key
+        assert run["layer_patched_upstream_rel_err"] == 0.0  # the patched forward with upstream's prep is upstream's
+        assert max(run["prep_rel_err_q"], run["prep_rel_err_k"], run["layer_patched_fused_rel_err"]) < 1e-5
 
 
 if __name__ == "__main__":

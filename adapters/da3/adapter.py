@@ -33,7 +33,7 @@ from typing import Callable
 import torch
 from torch import nn
 
-from saf3r_adapters import Anchor, AttnSite, DinoTap, HubAdapter, OriginalModel, Saf3rError
+from saf3r_adapters import Anchor, AttnSite, DinoTap, HubAdapter, OriginalModel, frame_attention_sites, Saf3rError
 from saf3r_adapters.kit.imaging import IMAGENET_MEAN, IMAGENET_STD
 from saf3r_kernels import TokenLayout
 
@@ -196,6 +196,10 @@ class DA3Adapter(HubAdapter):
         from .lean import lean
 
         return lean(_anyview_net(model)[0].backbone)
+
+    def frame_sites(self, model: nn.Module) -> list[AttnSite]:
+        """The frame-local blocks' attention (the ``frame_blocks`` timing region)."""
+        return frame_attention_sites(model, self.timing_regions(model)["frame_blocks"])
 
     def timing_regions(self, model: nn.Module) -> dict[str, list[nn.Module]]:
         net, _ = _anyview_net(model)

@@ -15,7 +15,7 @@ from typing import Callable
 import torch
 from torch import nn
 
-from saf3r_adapters import AttnSite, DinoTap, HubAdapter, OriginalModel, Saf3rError
+from saf3r_adapters import AttnSite, DinoTap, HubAdapter, OriginalModel, frame_attention_sites, Saf3rError
 from saf3r_adapters.core.adapter import Attend
 from saf3r_adapters.kit.attention import dinov2_attention_forward
 from saf3r_adapters.kit.vit import dinov2_patch_tokens, images_layout
@@ -90,6 +90,10 @@ class Pi3Adapter(HubAdapter):
         plan = FramePlan()
         plan.images_arg = "imgs"  # Pi3.forward(imgs)
         return plan
+
+    def frame_sites(self, model: nn.Module) -> list[AttnSite]:
+        """The frame-local blocks' attention (the ``frame_blocks`` timing region)."""
+        return frame_attention_sites(model, self.timing_regions(model)["frame_blocks"])
 
     def timing_regions(self, model: nn.Module) -> dict[str, list[nn.Module]]:
         heads = [model.point_decoder, model.conf_decoder, model.camera_decoder, model.point_head, model.conf_head,

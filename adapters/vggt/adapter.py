@@ -14,7 +14,7 @@ import sys
 import torch
 from torch import nn
 
-from saf3r_adapters import Anchor, AttnSite, DinoTap, HubAdapter, OriginalModel
+from saf3r_adapters import Anchor, AttnSite, DinoTap, HubAdapter, OriginalModel, frame_attention_sites
 from saf3r_adapters.kit.vit import dinov2_patch_tokens, images_layout
 from saf3r_kernels import TokenLayout
 
@@ -78,6 +78,10 @@ class VGGTAdapter(HubAdapter):
         from .parallel import VGGTFramePlan
 
         return VGGTFramePlan()
+
+    def frame_sites(self, model: nn.Module) -> list[AttnSite]:
+        """The frame-local blocks' attention (the ``frame_blocks`` timing region)."""
+        return frame_attention_sites(model, self.timing_regions(model)["frame_blocks"])
 
     def timing_regions(self, model: nn.Module) -> dict[str, list[nn.Module]]:
         agg = model.aggregator

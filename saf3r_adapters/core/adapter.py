@@ -22,10 +22,11 @@ Attend = Callable[[torch.Tensor, torch.Tensor, torch.Tensor], torch.Tensor]
 
 @dataclass(frozen=True)
 class AttnSite:
-    """One global-attention module.
+    """One global-attention module (:meth:`Adapter.global_sites`), or one frame-local attention module
+    (:meth:`Adapter.frame_sites`).
 
-    ``layer`` counts global layers only (0..L-1), which is how profiles index them; ``path`` is the module's
-    name in ``model.named_modules()``.
+    ``layer`` counts global layers only (0..L-1), which is how profiles index them (a frame site's counts frame
+    sites); ``path`` is the module's name in ``model.named_modules()``.
     """
 
     layer: int
@@ -33,6 +34,18 @@ class AttnSite:
     module: nn.Module = field(repr=False, compare=False)
     num_heads: int
     head_dim: int
+
+
+def frame_attention_sites(model: nn.Module, blocks: list[nn.Module]) -> list[AttnSite]:
+    """:meth:`Adapter.frame_sites` of a model whose frame-local ``blocks`` each hold their attention as ``.attn``:
+    those the fused q/k preparation reproduces (:func:`saf3r_adapters.kit.attention.fused_qk_prep`; none without
+    Triton)."""
+    from saf3r_adapters.kit.attention import fused_qk_prep  # the kit's forwards need Triton only when used
+
+    paths = {id(module): path for path, module in model.named_modules()}
+    modules = [block.attn for block in blocks if fused_qk_prep(block.attn) is not None]
+    return [AttnSite(layer=i, path=paths[id(attn)], module=attn, num_heads=attn.num_heads,
+                     head_dim=attn.qkv.out_features // (3 * attn.num_heads)) for i, attn in enumerate(modules)]
 
 
 @dataclass(frozen=True)
@@ -195,6 +208,13 @@ class Adapter:
         from saf3r_adapters.kit.attention import dinov2_attention_forward
 
         return dinov2_attention_forward(site.module, attend)
+
+    def frame_sites(self, model: nn.Module) -> list[AttnSite]:
+        """The frame-local attention modules (each frame's tokens among themselves) that keep dense attention but
+        whose q/k preparation ``SAF3R_QK_PREP=fused`` also runs as one kernel, through :meth:`attention_forward`
+        with SDPA as ``attend`` (:func:`frame_attention_sites` builds the list; ``layer`` counts these modules).
+        Default: none."""
+        return []
 
     def frame_parallel(self, model: nn.Module) -> "FramePlan":
         """How ``model`` runs on a shard of its frames under head parallelism

@@ -15,6 +15,7 @@ from saf3r_adapters.core.loading import load_profile
 from saf3r_adapters.core.overrides import InstanceOverrides
 from saf3r_adapters.core.profile import Profile
 from saf3r_adapters.core.registry import get_registry
+from saf3r_adapters.kit.attention import prep_switched_forward, sdpa
 
 _PATCHED: "weakref.WeakKeyDictionary[nn.Module, PatchHandle]" = weakref.WeakKeyDictionary()
 
@@ -38,6 +39,8 @@ class PatchHandle(InstanceOverrides):
         backend: ``"auto"``, ``"reference"`` or ``"fast"``, as passed to :func:`patch`.
         lean_attention: whether every global layer attends a chunk of heads at a time.
         sites: the patched :class:`AttnSite` list, ordered by global layer.
+        frame_sites: the frame-local attention modules (:meth:`Adapter.frame_sites`): dense attention as upstream
+            runs it, their q/k preparation fused under ``SAF3R_QK_PREP=fused``.
         last_layout: the :class:`TokenLayout` of the latest input (None before the first forward).
         last_anchor: ``[B]`` input-frame index of the anchor the model chose for the latest input (models whose
             anchor is chosen per input), else None.
@@ -49,6 +52,7 @@ class PatchHandle(InstanceOverrides):
         self.model, self.adapter, self.profile, self.backend = model, adapter, profile, backend
         self.lean_attention = lean_attention
         self.sites = adapter.global_sites(model)
+        self.frame_sites = adapter.frame_sites(model)
         profile.check_model(adapter, self.sites, adapter.model_identity(model))
         self.last_layout: TokenLayout | None = None
         self.last_anchor: torch.Tensor | None = None
@@ -75,6 +79,11 @@ class PatchHandle(InstanceOverrides):
             attend = (self._attend_fn(plan, site) if attend_factory is None
                       else attend_factory(site, plan, self._require_context))
             self.override(site.module, "forward", self.adapter.attention_forward(site, attend))
+        for site in self.frame_sites:  # dense attention; under SAF3R_QK_PREP=fused the fused q/k preparation
+            if "forward" in site.module.__dict__:
+                raise Saf3rError(f"{site.path}: its forward is already replaced on this instance (another patch?)")
+            self.override(site.module, "forward",
+                          prep_switched_forward(site.module, self.adapter.attention_forward(site, sdpa)))
         layout_module = self.adapter.layout_module(self.model)
         self._hooks.append(layout_module.register_forward_pre_hook(self._begin_input, with_kwargs=True))
         self._hooks.append(layout_module.register_forward_hook(self._end_input))

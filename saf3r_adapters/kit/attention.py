@@ -6,6 +6,7 @@ import warnings
 from typing import TYPE_CHECKING, Callable
 
 import torch
+import torch.nn.functional as F
 from torch import nn
 
 from saf3r_adapters.core.errors import Saf3rError
@@ -86,6 +87,22 @@ def fused_qk_prep(attn: nn.Module, cast_qk_to_v: bool = False) -> Callable | Non
         return lambda q, k: (one(q, attn.q_norm), one(k, attn.k_norm))
 
     return prep
+
+
+def sdpa(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
+    """Dense attention as the frame-local modules call it in inference (no mask, no dropout)."""
+    return F.scaled_dot_product_attention(q, k, v)
+
+
+def prep_switched_forward(module: nn.Module, fused_forward: Callable) -> Callable:
+    """``forward`` of a frame-local attention module: ``fused_forward`` under ``SAF3R_QK_PREP=fused``, else the
+    module's own class forward (bitwise upstream), chosen per call like the global layers' preparation."""
+    own = type(module).forward.__get__(module)
+
+    def forward(*args, **kwargs):
+        return (fused_forward if qk_prep() == "fused" else own)(*args, **kwargs)
+
+    return forward
 
 
 def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool = False,
