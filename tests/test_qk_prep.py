@@ -269,6 +269,34 @@ def test_fused_prep_that_cannot_run_warns_once_and_runs_upstream(monkeypatch):
     torch.testing.assert_close(out, upstream_output(attn, x, pos), rtol=0, atol=0)
 
 
+@pytest.mark.parametrize("name", FUSED_ADAPTERS)
+def test_patch_puts_a_forward_on_every_frame_local_attention_and_takes_it_back(name):
+    """A patch overrides the forward of each frame-local attention module (``frame_sites``), which with the default
+    preparation is the module's own: outputs bitwise the unpatched model's under an all-dense profile; removing the
+    patch leaves no instance forward."""
+    pytest.importorskip("triton")
+    import saf3r_adapters as saf3r
+    from saf3r_adapters.testing import flatten_outputs
+
+    adapter = get_registry().adapter(name)
+    if adapter.missing_upstream():
+        pytest.skip(f"{name}: upstream {', '.join(adapter.missing_upstream())} not installed")
+    torch.manual_seed(0)
+    model = adapter.tiny().eval()
+    args, kwargs = adapter.example_inputs(model, 2, adapter.tiny_image_hw)
+    frame_attention = [block.attn for block in adapter.timing_regions(model)["frame_blocks"]]
+    with torch.no_grad():
+        expected = flatten_outputs(model(*args, **kwargs))
+        with saf3r.patch(model, "dense", adapter=adapter) as handle:
+            assert [site.module for site in handle.frame_sites] == frame_attention
+            assert all("forward" in module.__dict__ for module in frame_attention)
+            got = flatten_outputs(model(*args, **kwargs))
+    assert not any("forward" in module.__dict__ for module in model.modules())
+    assert got.keys() == expected.keys()
+    for key in expected:
+        assert torch.equal(got[key], expected[key]), key
+
+
 def test_unknown_qk_prep_mode_is_one_clear_error_at_patch_time(monkeypatch, toy_registry, toy_model):
     import saf3r_adapters as saf3r
     from saf3r_adapters import Saf3rError
