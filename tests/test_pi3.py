@@ -30,7 +30,8 @@ class TestPi3(UpstreamModelChecks):
                                                            (2, "decoder.5.attn")]
         with tiny.patch("stride", stride=3) as handle:
             patched = {name for name, m in tiny.model.named_modules() if "forward" in vars(m)}
-        assert patched == {s.path for s in handle.sites}
+        # and the even (frame-wise) blocks' attention, dense, for the fused q/k preparation (Adapter.frame_sites)
+        assert patched == {s.path for s in handle.sites} | {f"decoder.{i}.attn" for i in (0, 2, 4)}
 
     def test_no_anchor_and_five_registers(self, tiny):
         assert self.adapter.anchor(tiny.model) == Anchor("none")

@@ -29,11 +29,12 @@ class TestVGGT(UpstreamModelChecks):
     def first_frame_block(model):
         return model.aggregator.frame_blocks[0]
 
-    def test_only_global_blocks_are_patched(self, tiny):
+    def test_global_blocks_are_the_sites_and_frame_blocks_the_frame_sites(self, tiny):
         assert [s.path for s in tiny.sites] == [f"aggregator.global_blocks.{i}.attn" for i in range(4)]
         with tiny.patch("stride", stride=3) as handle:
             patched = {name for name, m in tiny.model.named_modules() if "forward" in vars(m)}
-        assert patched == {s.path for s in handle.sites}
+        # the frame blocks' attention: dense, for the fused q/k preparation (Adapter.frame_sites)
+        assert patched == {s.path for s in handle.sites} | {f"aggregator.frame_blocks.{i}.attn" for i in range(4)}
 
     def test_anchor_is_frame_0(self, tiny):
         assert self.adapter.anchor(tiny.model) == Anchor("static", 0)
