@@ -1,6 +1,7 @@
 """Replacement forwards for upstream attention modules: the module's own math with ``attend`` in SDPA's place."""
 from __future__ import annotations
 
+import importlib.util
 import os
 import warnings
 from typing import TYPE_CHECKING, Callable
@@ -53,22 +54,15 @@ def fused_qk_prep(attn: nn.Module, cast_qk_to_v: bool = False) -> Callable | Non
     The same math as upstream's element-wise ops, in fp32 with one rounding at the end where upstream rounds after
     each op (under autocast upstream keeps fp32 q/k and SDPA casts them; π³ casts after the norm).
     """
+    if not fused_prep_applies(attn):
+        return None
     try:
         from saf3r_kernels import triton_qk
-    except ImportError:  # Triton is optional (saf3r[fast])
+    except ImportError:  # found but not importable
         return None
     head_dim = attn.qkv.out_features // (3 * attn.num_heads)
-
-    def fits(norm):
-        return isinstance(norm, nn.Identity) or (isinstance(norm, nn.LayerNorm)
-                                                 and tuple(norm.normalized_shape) == (head_dim,))
-
     rope = getattr(attn, "rope", None)
-    tables = getattr(rope, ROPE2D_TABLES.get(type(rope).__name__, ""), None) if rope is not None else None
-    quarter = head_dim // 4
-    if not (fits(attn.q_norm) and fits(attn.k_norm)) or (rope is not None and tables is None) \
-            or head_dim % 4 or quarter & (quarter - 1):
-        return None
+    tables = _rope_tables(rope)
 
     def prep(pos: torch.Tensor | None, out_dtype: torch.dtype, like: torch.Tensor) -> Callable:
         rope_args = None
@@ -87,6 +81,29 @@ def fused_qk_prep(attn: nn.Module, cast_qk_to_v: bool = False) -> Callable | Non
         return lambda q, k: (one(q, attn.q_norm), one(k, attn.k_norm))
 
     return prep
+
+
+def fused_prep_applies(attn: nn.Module) -> bool:
+    """Whether :func:`fused_qk_prep` reproduces ``attn``: Triton installed, q/k norms a LayerNorm over the head or
+    Identity, no RoPE or one of :data:`ROPE2D_TABLES`'s, a head dim of 4 × a power of two. Decided without importing
+    Triton (found, not loaded): a patch asks it of every frame-local module, in the default mode too."""
+    if importlib.util.find_spec("triton") is None:  # Triton is optional (saf3r[fast])
+        return False
+    head_dim = attn.qkv.out_features // (3 * attn.num_heads)
+
+    def fits(norm):
+        return isinstance(norm, nn.Identity) or (isinstance(norm, nn.LayerNorm)
+                                                 and tuple(norm.normalized_shape) == (head_dim,))
+
+    rope = getattr(attn, "rope", None)
+    quarter = head_dim // 4
+    return (fits(attn.q_norm) and fits(attn.k_norm) and (rope is None or _rope_tables(rope) is not None)
+            and head_dim % 4 == 0 and quarter & (quarter - 1) == 0)
+
+
+def _rope_tables(rope: nn.Module | None) -> Callable | None:
+    # The method of an upstream 2D RoPE (ROPE2D_TABLES) that returns its (cos, sin) tables; None for another RoPE.
+    return getattr(rope, ROPE2D_TABLES.get(type(rope).__name__, ""), None) if rope is not None else None
 
 
 def sdpa(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
