@@ -73,17 +73,12 @@ class PatchHandle(InstanceOverrides):
         self._last_index_layer = max(index_layers, default=None)
         self._last_layer = max(site.layer for site in self.sites)
         for site in self.sites:
-            if "forward" in site.module.__dict__:
-                raise Saf3rError(f"{site.path}: its forward is already replaced on this instance (another patch?)")
             plan = LayerPlan(self.profile.layers[site.layer])
             attend = (self._attend_fn(plan, site) if attend_factory is None
                       else attend_factory(site, plan, self._require_context))
-            self.override(site.module, "forward", self.adapter.attention_forward(site, attend))
+            self._replace_forward(site, self.adapter.attention_forward(site, attend))
         for site in self.frame_sites:  # dense attention; under SAF3R_QK_PREP=fused the fused q/k preparation
-            if "forward" in site.module.__dict__:
-                raise Saf3rError(f"{site.path}: its forward is already replaced on this instance (another patch?)")
-            self.override(site.module, "forward",
-                          prep_switched_forward(site.module, self.adapter.attention_forward(site, sdpa)))
+            self._replace_forward(site, prep_switched_forward(site.module, self.adapter.attention_forward(site, sdpa)))
         layout_module = self.adapter.layout_module(self.model)
         self._hooks.append(layout_module.register_forward_pre_hook(self._begin_input, with_kwargs=True))
         self._hooks.append(layout_module.register_forward_hook(self._end_input))
@@ -102,6 +97,11 @@ class PatchHandle(InstanceOverrides):
             module, read = anchor.capture
             self._hooks.append(module.register_forward_hook(
                 lambda m, args, kwargs, output: self._set_anchor(read(args, kwargs, output)), with_kwargs=True))
+
+    def _replace_forward(self, site: AttnSite, forward: Callable) -> None:
+        if "forward" in site.module.__dict__:
+            raise Saf3rError(f"{site.path}: its forward is already replaced on this instance (another patch?)")
+        self.override(site.module, "forward", forward)
 
     # ---- per-input state --------------------------------------------------------------------------------------
     def _begin_input(self, module, args, kwargs):
