@@ -157,8 +157,9 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
                 if not fused:
                     fused.append(fused_qk_prep(attn, cast_qk_to_v))
                 if fused[0] is None:
-                    _upstream_prep_instead(f"{type(attn).__name__}'s q/k norms, RoPE or head dim are not ones the "
-                                           "kernel reproduces")
+                    _upstream_prep_instead("Triton is not installed" if importlib.util.find_spec("triton") is None
+                                           else f"{type(attn).__name__}'s q/k norms, RoPE or head dim are not ones "
+                                           "the kernel reproduces")
                 else:  # the tables once per forward, not per head chunk
                     fused_prep = fused[0](pos, v.dtype, q_all)
 
