@@ -122,7 +122,7 @@ def main(argv=None) -> int:
     parser.add_argument("--device", default="cuda")
     parser.add_argument("--tiny", action="store_true", help="dim 64, 2 heads of 32, a 3×4 grid (CPU smoke test)")
     args = parser.parse_args(argv)
-    from saf3r_adapters.kit.attention import dinov2_attention_forward, fused_qk_prep
+    from saf3r_adapters.kit.attention import dinov2_attention_forward, fused_qk_prep, sdpa
 
     device = torch.device(args.device)
     dim, heads, grid = (64, 2, (3, 4)) if args.tiny else (1024, 16, PATCH_GRID)
@@ -145,7 +145,7 @@ def main(argv=None) -> int:
     results = {"benchmark": "qk_prep_bench", "attention": source, "dim": dim, "heads": heads, "grid": list(grid),
                "special_tokens": SPECIAL, "dtype": "bf16 autocast, fp32 weights" if cuda else "fp32",
                "pytorch_cuda_alloc_conf": os.environ.get("PYTORCH_CUDA_ALLOC_CONF"), **card(device), "runs": []}
-    frame_attention = dinov2_attention_forward(attn, lambda q, k, v: F.scaled_dot_product_attention(q, k, v))
+    frame_attention = dinov2_attention_forward(attn, sdpa)  # as a patch runs a frame-local module
     for frames in args.frames:
         for layer in ("global", "frame"):
             row = {"layer": layer, "frames": frames}
