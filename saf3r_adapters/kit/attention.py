@@ -138,9 +138,10 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
     """
     qk_prep()  # a bad $SAF3R_QK_PREP fails when the forward is built (at patch time), not inside a forward
     chunked = getattr(attend, "takes_head_chunks", False)
-    fused: list = []  # fused_qk_prep's result, resolved at the first forward that asks for it (imports Triton)
+    fused = _UNRESOLVED  # fused_qk_prep's result, resolved at the first forward that asks for it (imports Triton)
 
     def forward(x, *args, **kwargs):
+        nonlocal fused
         pos = args[0] if args else kwargs.get(pos_arg)
         if attn.training and getattr(attn.attn_drop, "p", 0.0) > 0:
             raise RuntimeError("saf3r-patched attention is for inference; call model.eval() first")
@@ -154,14 +155,14 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
             if not (x.is_cuda or _interpreting()):
                 _upstream_prep_instead("the inputs are not on a CUDA device")
             else:
-                if not fused:
-                    fused.append(fused_qk_prep(attn, cast_qk_to_v))
-                if fused[0] is None:
+                if fused is _UNRESOLVED:
+                    fused = fused_qk_prep(attn, cast_qk_to_v)
+                if fused is None:
                     _upstream_prep_instead("Triton is not installed" if importlib.util.find_spec("triton") is None
                                            else f"{type(attn).__name__}'s q/k norms, RoPE or head dim are not ones "
                                            "the kernel reproduces")
                 else:  # the tables once per forward, not per head chunk
-                    fused_prep = fused[0](pos, v.dtype, q_all)
+                    fused_prep = fused(pos, v.dtype, q_all)
 
         def prepare(q, k):
             if fused_prep is not None:
@@ -192,6 +193,7 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
     return forward
 
 
+_UNRESOLVED = object()  # a fused preparation not yet looked up (None means: looked up, does not apply)
 _WARNED: set[str] = set()
 
 
