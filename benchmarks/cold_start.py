@@ -1,6 +1,6 @@
 """Cold-process cost of saf3r's kernels: what a user's first forward pays, in fresh processes.
 
-Per model, five child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
+Per model, six child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
 
 1. ``empty_cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
    then dense twice.
@@ -16,6 +16,9 @@ Per model, five child processes (or those `--processes` names) share one Triton 
 5. ``warm_cache_dense_first_sparse_flash``: as 3, with only saf3r's own SDPA calls on kept keys restricted so
    (``SAF3R_SPARSE_SDPA=flash``, :mod:`saf3r_kernels.attend`): the model's frame attention keeps cuDNN. Its warm
    (second) forward against 3's says what the setting costs once planned.
+6. ``warm_cache_dense_first_sparse_per_head``: as 3, with saf3r's SDPA calls on kept keys made one head at a time
+   (``SAF3R_SPARSE_SDPA=per_head``): cuDNN kept, and planning as many shapes as the layer has kept-key counts, not
+   each times every run width. Against 3 and 5: whether fewer shapes is enough, at no loss in the warm forward.
 
 Reported per process and configuration: the first and second forward's latency (CUDA events, after a
 synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; the number of
@@ -50,6 +53,7 @@ PROCESSES = (  # name, at the first S (else the second), forward order, SDPA bac
     ("warm_cache_dense_first", False, "dense,saf3r", "default", "default"),
     ("warm_cache_dense_first_flash", False, "dense,saf3r", "flash", "default"),
     ("warm_cache_dense_first_sparse_flash", False, "dense,saf3r", "default", "flash"),
+    ("warm_cache_dense_first_sparse_per_head", False, "dense,saf3r", "default", "per_head"),
 )
 
 

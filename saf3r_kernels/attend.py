@@ -2,7 +2,8 @@
 
 Why a choice: a patched layer calls SDPA at many shapes (one per kept-key count and head-run width), and PyTorch's
 default cuDNN backend builds an execution plan for every new shape, which a new process pays again at every new S
-(BENCHMARKS.md, cold start). The flash and memory-efficient backends plan nothing per shape. An all-dense layer
+(BENCHMARKS.md, cold start). The flash and memory-efficient backends plan nothing per shape; one call per head
+keeps cuDNN and leaves it the kept-key counts alone to plan, not each times every run width. An all-dense layer
 plan (``dispatch.run_layer``) and the model's own frame attention never come here: they keep torch's default.
 """
 from __future__ import annotations
@@ -12,9 +13,10 @@ import os
 import torch
 import torch.nn.functional as F
 
-SPARSE_SDPA_CHOICES = ("default", "flash")
+SPARSE_SDPA_CHOICES = ("default", "flash", "per_head")
 """``default``: torch picks the backend (cuDNN first on Hopper). ``flash``: flash, then memory-efficient, then math
-(the last two where flash does not take the inputs, e.g. fp32 or a head dim over 256)."""
+(the last two where flash does not take the inputs, e.g. fp32 or a head dim over 256). ``per_head``: torch's
+choice, one call per head (each head's math is the same as in one call; one head's output more is alive)."""
 
 
 def sparse_sdpa_choice() -> str:
@@ -28,9 +30,24 @@ def sparse_sdpa_choice() -> str:
 def attend(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
     """``softmax(q kᵀ / √D) v`` for ``q [..., M, D]`` over ``k, v [..., L, D]`` (SDPA's calling convention), under
     :func:`sparse_sdpa_choice`'s backends."""
-    if sparse_sdpa_choice() == "default":
+    choice = sparse_sdpa_choice()
+    if choice == "per_head" and q.dim() >= 3 and q.shape[-3] > 1:
+        return _per_head(q, k, v)
+    if choice != "flash":
         return F.scaled_dot_product_attention(q, k, v)
     from torch.nn.attention import SDPBackend, sdpa_kernel
 
     with sdpa_kernel([SDPBackend.FLASH_ATTENTION, SDPBackend.EFFICIENT_ATTENTION, SDPBackend.MATH]):
         return F.scaled_dot_product_attention(q, k, v)
+
+
+def _per_head(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
+    # The first head's call gives the output dtype (autocast may cast); the others write into their slice.
+    first = F.scaled_dot_product_attention(q[..., :1, :, :], k[..., :1, :, :], v[..., :1, :, :])
+    out = first.new_empty(*first.shape[:-3], q.shape[-3], *first.shape[-2:])
+    out[..., :1, :, :] = first
+    del first
+    for h in range(1, q.shape[-3]):
+        out[..., h:h + 1, :, :] = F.scaled_dot_product_attention(q[..., h:h + 1, :, :], k[..., h:h + 1, :, :],
+                                                                 v[..., h:h + 1, :, :])
+    return out

@@ -55,7 +55,7 @@ def test_every_kind_has_fast_path_cases():
     assert {spec.kind for spec in TORCH_CASES} | {DinoTopK.kind} == set(KINDS)
 
 
-@pytest.mark.parametrize("sparse_sdpa", ["default", "flash"])
+@pytest.mark.parametrize("sparse_sdpa", ["default", "flash", "per_head"])
 @pytest.mark.parametrize("dtype", [torch.float32, torch.float16], ids=lambda d: str(d).split(".")[-1])
 @pytest.mark.parametrize("layout_name", sorted(LAYOUTS))
 @pytest.mark.parametrize("spec", TORCH_CASES, ids=lambda s: s.label)
@@ -113,25 +113,29 @@ def test_an_unknown_token_schedule_is_one_clear_error(monkeypatch):
 
 
 def test_sparse_sdpa_choice_picks_the_backends_and_rejects_an_unknown_one(monkeypatch):
-    """``flash`` turns cuDNN off for the kernels' SDPA calls (it plans per shape); ``default`` leaves torch's choice."""
+    """``flash`` turns cuDNN off for the kernels' SDPA calls (it plans per shape); ``per_head`` keeps it, one call per
+    head; ``default`` leaves torch's choice."""
     from saf3r_kernels import attend as attend_module
 
     seen = []
     real = attend_module.F.scaled_dot_product_attention
 
     def recording(q, k, v):
-        seen.append(torch.backends.cuda.cudnn_sdp_enabled())
+        seen.append((torch.backends.cuda.cudnn_sdp_enabled(), q.shape[1]))
         return real(q, k, v)
 
     monkeypatch.setattr(attend_module.F, "scaled_dot_product_attention", recording)
-    q = torch.randn(1, 2, 5, 8)
-    for choice in ("default", "flash"):
+    q, k, v = torch.randn(3, 1, 3, 5, 8).unbind(0)
+    for choice in ("default", "flash", "per_head"):
+        seen.clear()
         monkeypatch.setenv("SAF3R_SPARSE_SDPA", choice)
-        torch.testing.assert_close(attend_module.attend(q, q, q), real(q, q, q))
-    assert seen == [True, False]
+        out = attend_module.attend(q, k, v)
+        # per_head: each head's own call, so the same math per head; bitwise on this CPU's SDPA
+        assert torch.equal(out, real(q, k, v)) if choice != "flash" else torch.allclose(out, real(q, k, v))
+        assert seen == {"default": [(True, 3)], "flash": [(False, 3)], "per_head": [(True, 1)] * 3}[choice]
     assert torch.backends.cuda.cudnn_sdp_enabled()  # restored after the call
     monkeypatch.setenv("SAF3R_SPARSE_SDPA", "cudnn")
-    with pytest.raises(ValueError, match="SAF3R_SPARSE_SDPA='cudnn': expected one of default, flash"):
+    with pytest.raises(ValueError, match="SAF3R_SPARSE_SDPA='cudnn': expected one of default, flash, per_head"):
         attend_module.attend(q, q, q)
 
 
