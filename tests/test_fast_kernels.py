@@ -133,6 +133,10 @@ def test_sparse_sdpa_choice_picks_the_backends_and_rejects_an_unknown_one(monkey
         # per_head: each head's own call, so the same math per head; bitwise on this CPU's SDPA
         assert torch.equal(out, real(q, k, v)) if choice != "flash" else torch.allclose(out, real(q, k, v))
         assert seen == {"default": [(True, 3)], "flash": [(False, 3)], "per_head": [(True, 1)] * 3}[choice]
+    with torch.autocast("cpu", dtype=torch.bfloat16):  # per_head's output takes the dtype autocast gives
+        monkeypatch.setenv("SAF3R_SPARSE_SDPA", "per_head")
+        out = attend_module.attend(q, k, v)
+        assert out.dtype == torch.bfloat16 and torch.equal(out, real(q, k, v))
     assert torch.backends.cuda.cudnn_sdp_enabled()  # restored after the call
     monkeypatch.setenv("SAF3R_SPARSE_SDPA", "cudnn")
     with pytest.raises(ValueError, match="SAF3R_SPARSE_SDPA='cudnn': expected one of default, flash, per_head"):
