@@ -22,7 +22,8 @@ Per model, six child processes (or those `--processes` names) share one Triton c
 
 Reported per process and configuration: the first and second forward's latency (CUDA events, after a
 synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; the number of
-kernels in the cache. Random-init full-size models, fp32 weights under bf16 autocast, VGGT on the lean path.
+kernels in the cache; the SDPA calls of a first forward and their distinct shapes (q, k, v), which cuDNN plans one
+each. Random-init full-size models, fp32 weights under bf16 autocast, VGGT on the lean path.
 
 Usage, from the repo root on the GPU machine::
 
@@ -74,6 +75,17 @@ def child(args) -> dict:
     with torch.device(device):
         inputs, kwargs = adapter.example_inputs(model, args.child_frames, image_hw)
     record = {"model": args.model, "frames": args.child_frames}
+    # Every SDPA call's shapes in a first forward (upstream's and saf3r's both call through the module attribute):
+    # cuDNN plans once per new shape, so the distinct shapes are what a new S costs it.
+    import torch.nn.functional as F
+
+    real_sdpa, sdpa_seen = F.scaled_dot_product_attention, []
+
+    def counted_sdpa(q, k, v, *rest, **kw):
+        sdpa_seen.append((tuple(q.shape), tuple(k.shape), tuple(v.shape)))
+        return real_sdpa(q, k, v, *rest, **kw)
+
+    F.scaled_dot_product_attention = counted_sdpa
 
     def forward():
         if cuda:
@@ -103,9 +115,13 @@ def child(args) -> dict:
         for label in args.order.split(","):
             handle = saf3r.patch(model, profile, adapter=adapter) if label == "saf3r" else nullcontext()
             with handle:
-                first, second = forward(), forward()
+                sdpa_seen.clear()
+                first = forward()
+                calls, shapes = len(sdpa_seen), len(set(sdpa_seen))
+                second = forward()
             record[label] = {"first": first, "second": second,
-                             "first_over_second": first["host_s"] / second["host_s"]}
+                             "first_over_second": first["host_s"] / second["host_s"],
+                             "sdpa_calls": calls, "sdpa_shapes": shapes}
     record["card"] = torch.cuda.get_device_name(device) if cuda else "cpu"
     return record
 

@@ -31,6 +31,11 @@ def test_cold_start_cpu_smoke(tmp_path):
         assert list(k for k in run if k in ("saf3r", "dense")) == order.split(","), name
         for label in ("saf3r", "dense"):
             assert run[label]["first"]["host_s"] > 0 and run[label]["first_over_second"] > 0
+            assert 1 <= run[label]["sdpa_shapes"] <= run[label]["sdpa_calls"], name
+        assert run["dense"]["sdpa_shapes"] == 3, name  # the DINO encoder's, frame and global attention's shapes
+    # one call per head for the kernels' kept keys: more calls, no more shapes on this one-stride profile
+    per_head, batched = runs["warm_cache_dense_first_sparse_per_head"]["saf3r"], runs["warm_cache_dense_first"]["saf3r"]
+    assert per_head["sdpa_calls"] > batched["sdpa_calls"] and per_head["sdpa_shapes"] <= batched["sdpa_shapes"]
     assert "compile_overhead_s" in runs
 
 
