@@ -139,9 +139,10 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
     qk_prep()  # a bad $SAF3R_QK_PREP fails when the forward is built (at patch time), not inside a forward
     chunked = getattr(attend, "takes_head_chunks", False)
     fused = _UNRESOLVED  # fused_qk_prep's result, resolved at the first forward that asks for it (imports Triton)
+    unfused_reason = ""  # why it is None, found once with it
 
     def forward(x, *args, **kwargs):
-        nonlocal fused
+        nonlocal fused, unfused_reason
         pos = args[0] if args else kwargs.get(pos_arg)
         if attn.training and getattr(attn.attn_drop, "p", 0.0) > 0:
             raise RuntimeError("saf3r-patched attention is for inference; call model.eval() first")
@@ -157,10 +158,11 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
             else:
                 if fused is _UNRESOLVED:
                     fused = fused_qk_prep(attn, cast_qk_to_v)
+                    unfused_reason = ("Triton is not installed" if importlib.util.find_spec("triton") is None
+                                      else f"{type(attn).__name__}'s q/k norms, RoPE or head dim are not ones the "
+                                      "kernel reproduces")
                 if fused is None:
-                    _upstream_prep_instead("Triton is not installed" if importlib.util.find_spec("triton") is None
-                                           else f"{type(attn).__name__}'s q/k norms, RoPE or head dim are not ones "
-                                           "the kernel reproduces")
+                    _upstream_prep_instead(unfused_reason)
                 else:  # the tables once per forward, not per head chunk
                     fused_prep = fused(pos, v.dtype, q_all)
 
