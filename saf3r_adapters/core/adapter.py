@@ -40,12 +40,12 @@ def frame_attention_sites(model: nn.Module, blocks: list[nn.Module]) -> list[Att
     """:meth:`Adapter.frame_sites` of a model whose frame-local ``blocks`` each hold their attention as ``.attn``:
     those the fused q/k preparation reproduces (:func:`saf3r_adapters.kit.attention.fused_prep_applies`; none
     without Triton)."""
-    from saf3r_adapters.kit.attention import fused_prep_applies
+    from saf3r_adapters.kit.attention import dinov2_head_dim, fused_prep_applies
 
     paths = {id(module): path for path, module in model.named_modules()}
     modules = [block.attn for block in blocks if fused_prep_applies(block.attn)]
     return [AttnSite(layer=i, path=paths[id(attn)], module=attn, num_heads=attn.num_heads,
-                     head_dim=attn.qkv.out_features // (3 * attn.num_heads)) for i, attn in enumerate(modules)]
+                     head_dim=dinov2_head_dim(attn)) for i, attn in enumerate(modules)]
 
 
 @dataclass(frozen=True)

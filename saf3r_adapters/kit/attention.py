@@ -60,7 +60,7 @@ def fused_qk_prep(attn: nn.Module, cast_qk_to_v: bool = False) -> Callable | Non
         from saf3r_kernels import triton_qk
     except ImportError:  # found but not importable
         return None
-    head_dim = attn.qkv.out_features // (3 * attn.num_heads)
+    head_dim = dinov2_head_dim(attn)
     rope = getattr(attn, "rope", None)
     tables = _rope_tables(rope)
 
@@ -89,7 +89,7 @@ def fused_prep_applies(attn: nn.Module) -> bool:
     Triton (found, not loaded): a patch asks it of every frame-local module, in the default mode too."""
     if importlib.util.find_spec("triton") is None:  # Triton is optional (saf3r[fast])
         return False
-    head_dim = attn.qkv.out_features // (3 * attn.num_heads)
+    head_dim = dinov2_head_dim(attn)
 
     def fits(norm):
         return isinstance(norm, nn.Identity) or (isinstance(norm, nn.LayerNorm)
@@ -99,6 +99,11 @@ def fused_prep_applies(attn: nn.Module) -> bool:
     quarter = head_dim // 4
     return (fits(attn.q_norm) and fits(attn.k_norm) and (rope is None or _rope_tables(rope) is not None)
             and head_dim % 4 == 0 and quarter & (quarter - 1) == 0)
+
+
+def dinov2_head_dim(attn: nn.Module) -> int:
+    """Head dim of DINOv2-style attention: its ``qkv`` Linear packs q, k and v of ``num_heads`` heads."""
+    return attn.qkv.out_features // (3 * attn.num_heads)
 
 
 def _rope_tables(rope: nn.Module | None) -> Callable | None:
