@@ -289,6 +289,22 @@ def test_profiling_forward_is_exact_restores_the_model_and_is_deterministic(toy,
     assert again.layers == toy_profile.layers and again.search["nmse"] == toy_profile.search["nmse"]
 
 
+def test_each_scene_ends_with_a_stderr_line_splitting_its_time(toy, capsys):
+    # A run stopped by a time limit keeps its stderr: per scene, its time, the scoring share and what was slowest.
+    prof = profile_model(toy, toy_scenes(), sparsity=0.75, adapter=ToyAdapter(), progress=True, time_candidates=True)
+    lines = [line for line in capsys.readouterr().err.splitlines() if " s of it scoring candidates" in line]
+    timing = prof.search["timing"]
+    assert [line.split(":")[0] for line in lines] == ["scene0", "scene1"]
+    assert len(timing["scene_scoring_s"]) == 2
+    assert all(0 < scoring <= total for scoring, total in zip(timing["scene_scoring_s"], timing["scene_s"]))
+    labels = set(prof.search["candidate_seconds"])
+    for line in lines:
+        slowest = [item.rsplit(" ", 2)[0] for item in line.split("; slowest: ")[1].split(", ")]
+        assert len(slowest) == 3 and set(slowest) <= labels
+    profile_model(toy, toy_scenes(1), sparsity=0.75, adapter=ToyAdapter(), progress=False)
+    assert capsys.readouterr().err == ""  # progress=False: silent
+
+
 def test_profile_model_accepts_scene_forms_and_rejects_others(toy):
     x = toy_scenes(1)[0]
     forms = [[CalibrationScene("mine", (x,))], [((x,), {})], [x]]

@@ -608,7 +608,7 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
                         backend=backend, chunk_bytes=chunk_bytes, time_candidates=time_candidates, budget=budget,
                         latency=latency, qk_index_owner=qk_index_owner)
     dense_plan = LayerPlan([Dense()] * num_heads)
-    clock = _Clock()
+    clock = _Clock(search)
     bar = _progress(len(scenes) * num_layers if hasattr(scenes, "__len__") else None, progress)
     try:
         for i, (layout, dino_features, layers) in enumerate(scenes):
@@ -617,7 +617,7 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
             for layer, (q, k, v) in enumerate(layers):
                 search.score(layer, q, k, v, run_layer(dense_plan, q, k, v, ctx, backend), ctx)
                 bar.update(1)
-            clock.scene_done()
+            bar.note(clock.scene_done(f"scene {i}"))
     finally:
         bar.close()
     profile = search.to_profile(adapter, model, {"description": description, "num_scenes": len(clock.scene_s)},
@@ -677,7 +677,7 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
     search = HeadSearch(len(sites), num_heads, head_dim, sparsity, candidates, dino_sources, layout,
                         backend, chunk_bytes, time_candidates, budget, latency, qk_index_owner)
     dense = uniform_profile(model, "dense", adapter=adapter)
-    clock = _Clock()
+    clock = _Clock(search)
     total = len(calibration) * len(sites) if hasattr(calibration, "__len__") else None
     bar = _progress(total, progress)
 
@@ -704,7 +704,7 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
             with torch.no_grad(), autocast:
                 model(*args, **kwargs)
             del args, kwargs  # the scene's inputs are not kept past its forward
-            clock.scene_done()
+            bar.note(clock.scene_done(name))
     finally:
         handle.remove()
         bar.close()
@@ -740,23 +740,41 @@ def scene_call(scene, index: int, device) -> tuple[str, tuple, dict]:
 
 
 class _Clock:
-    """Wall time per scene and in all, and the CUDA peak memory, for the search record's ``timing``."""
+    """Wall time per scene and in all, and the CUDA peak memory, for the search record's ``timing``; per scene also
+    a line for stderr that splits the scene's time (so that a run stopped before the end still says where it went)."""
 
-    def __init__(self):
+    def __init__(self, search: HeadSearch):
+        self.search = search
         self.start = self.last = time.perf_counter()
         self.scene_s: list[float] = []
+        self.scene_scoring_s: list[float] = []
+        self._scored_s = 0.0
+        self._candidate_s: dict[str, float] = {}
         if torch.cuda.is_available():
             torch.cuda.reset_peak_memory_stats()
 
-    def scene_done(self) -> None:
+    def scene_done(self, name: str) -> str:
+        """Close scene ``name``; returns its line: wall time, the share spent scoring candidates and, when the
+        search times candidates, the three slowest in this scene."""
         if torch.cuda.is_available():
             torch.cuda.synchronize()
         now = time.perf_counter()
-        self.scene_s.append(round(now - self.last, 3))
-        self.last = now
+        seconds, scoring = now - self.last, self.search.score_s - self._scored_s
+        self.scene_s.append(round(seconds, 3))
+        self.scene_scoring_s.append(round(scoring, 3))
+        self.last, self._scored_s = now, self.search.score_s
+        line = f"{name}: {seconds:.1f} s, {scoring:.1f} s of it scoring candidates"
+        spent_in_all = self.search.candidate_seconds
+        if spent_in_all:
+            spent = {label: s - self._candidate_s.get(label, 0.0) for label, s in spent_in_all.items()}
+            self._candidate_s = dict(spent_in_all)
+            slowest = sorted(spent.items(), key=lambda item: -item[1])[:3]
+            line += "; slowest: " + ", ".join(f"{label} {s:.2f} s" for label, s in slowest)
+        return line
 
     def record(self) -> dict[str, Any]:
-        record = {"total_s": round(time.perf_counter() - self.start, 3), "scene_s": self.scene_s}
+        record = {"total_s": round(time.perf_counter() - self.start, 3), "scene_s": self.scene_s,
+                  "scene_scoring_s": self.scene_scoring_s}
         if torch.cuda.is_available():
             record["peak_cuda_memory_gib"] = round(torch.cuda.max_memory_allocated() / 2 ** 30, 3)
             record["cuda_device"] = torch.cuda.get_device_name()
@@ -775,12 +793,18 @@ class _Progress:
     def set_description(self, text: str) -> None:
         print(f"{text} ({self.done}/{self.total} layers)", file=sys.stderr, flush=True)
 
+    def note(self, text: str) -> None:
+        print(text, file=sys.stderr, flush=True)
+
     def close(self) -> None:
         pass
 
 
 class _Silent(_Progress):
     def set_description(self, text: str) -> None:
+        pass
+
+    def note(self, text: str) -> None:
         pass
 
 
@@ -791,5 +815,10 @@ def _progress(total: int | None, enabled: bool):
         from tqdm.auto import tqdm
     except ImportError:
         return _Progress(total)
+
+    class _Bar(tqdm):
+        def note(self, text: str) -> None:
+            self.write(text, file=sys.stderr)  # above the bar, which stays
+
     # Labelled from the start: the bar appears before the first scene's description is set.
-    return tqdm(total=total, unit="layer", desc="profiling", file=sys.stderr, dynamic_ncols=True)
+    return _Bar(total=total, unit="layer", desc="profiling", file=sys.stderr, dynamic_ncols=True)
