@@ -3,7 +3,7 @@
 # returns at most 8 files from $OUT (run 4 lost a JSON that way). Each argument is one shell command, run in order
 # under `timeout` (ON_DEVICE_STEP_S, default 580 s, and never past ON_DEVICE_TOTAL_S = 570 s from the start, so the
 # packing always happens within the call's 600 s), with R set to a new scratch folder the commands write into; a
-# failing or timed-out step is logged and the next one runs. At the end R is packed into OUT/results.tgz.
+# failing or timed-out step is logged and the next one runs. R is packed into OUT/results.tgz after every step.
 #     bash benchmarks/on_device.sh "$OUT" 'bash benchmarks/e2e_table.sh $R' 'python benchmarks/memory_peak.py ... --out $R/m.json'
 set -uo pipefail
 out=${1:?usage: on_device.sh OUT_DIR COMMAND...}
@@ -17,6 +17,9 @@ if [ "${ON_DEVICE_INSTALL:-1}" = 1 ]; then  # a fresh machine is bare; 0 skips i
 fi
 { nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv; git rev-parse HEAD; git status --short; } \
     >"$R/card_and_commit.txt" 2>&1
+pack() {  # R into OUT/results.tgz, replaced whole (a cut-off pack leaves the last complete one)
+    tar czf "$out/.results.tgz.part" -C "$R" . && mv -f "$out/.results.tgz.part" "$out/results.tgz"
+}
 total=${ON_DEVICE_TOTAL_S:-570}  # under the call's limit (600 s), so that the tarball is always made
 step_limit=${ON_DEVICE_STEP_S:-580}
 for step in "$@"; do
@@ -29,5 +32,6 @@ for step in "$@"; do
     fi
     timeout "$limit" bash -c "$step" 2>&1 | tee -a "$R/on_device.log" | grep -v '^ \|it/s\]\|layer/s\]'
     echo "on_device: exit status ${PIPESTATUS[0]}" | tee -a "$R/on_device.log"
+    pack  # after every step: a call cut off later (its limit, the machine taken back) still returns this much
 done
-tar czf "$out/results.tgz" -C "$R" .
+pack

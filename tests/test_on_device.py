@@ -1,8 +1,10 @@
 """``benchmarks/on_device.sh``: every step runs (a failing or timed-out one does not stop the rest), steps past the
-total time are skipped, and all that the steps wrote comes back as one tarball."""
+total time are skipped, and all that the steps wrote comes back as one tarball, packed after every step."""
 import os
+import signal
 import subprocess
 import tarfile
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -32,3 +34,25 @@ def test_steps_run_in_order_and_come_back_in_one_tarball(tmp_path):
 def test_steps_past_the_total_time_are_skipped_and_the_tarball_is_still_made(tmp_path):
     statuses, names = _run(tmp_path, ['echo never > $R/c.json'], ON_DEVICE_TOTAL_S="5")  # 5 s are kept for packing
     assert statuses == ["skipped (no time left)"] and "c.json" not in names and "on_device.log" in names
+
+
+def test_a_call_killed_mid_step_still_leaves_the_earlier_steps_packed(tmp_path):
+    # The device returns what is under $OUT when a command is killed at its limit: the steps done by then.
+    out, scratch = tmp_path / "out", tmp_path / "scratch"
+    env = {**os.environ, "ON_DEVICE_SCRATCH": str(scratch), "ON_DEVICE_INSTALL": "0"}
+    proc = subprocess.Popen(["bash", str(ROOT / "benchmarks" / "on_device.sh"), str(out), 'echo one > $R/a.json',
+                             'touch $R/started && sleep 30', 'echo never > $R/c.json'],
+                            cwd=ROOT, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    try:
+        for _ in range(200):
+            if (scratch / "started").exists():
+                break
+            time.sleep(0.05)
+        assert (scratch / "started").exists()
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=10)
+    with tarfile.open(out / "results.tgz") as tar:
+        names = {Path(n).as_posix().lstrip("./") for n in tar.getnames()}
+    assert "a.json" in names and "c.json" not in names
