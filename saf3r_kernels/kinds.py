@@ -36,6 +36,9 @@ class Kind:
         code: short name in the layer × head tables of ``saf3r inspect``.
         colour: its colour in ``saf3r inspect``'s PNG and the run report.
         dark: the colour is dark enough for white labels.
+        per_query: the reference gives each query its own keys and holds an fp32 score block of one query chunk
+            per head (:func:`bytes_per_head`); False where it calls SDPA on shared keys, O(N·D) per head like a
+            fast path. Unknown kinds (plugins) are assumed per-query: the larger bound.
     """
 
     spec: type[KernelSpec]
@@ -44,6 +47,7 @@ class Kind:
     code: str = ""
     colour: str = UNKNOWN_COLOUR
     dark: bool = False
+    per_query: bool = True
 
     @property
     def name(self) -> str:
@@ -55,9 +59,11 @@ KINDS: dict[str, Kind] = {}
 
 
 def register_kind(spec: type[KernelSpec], reference: KernelFn, fast: KernelFn | None = None, *,
-                  code: str | None = None, colour: str | None = None, dark: bool = False) -> Kind:
-    """Add a kind to the table. ``code`` defaults to the kind name, ``colour`` to :data:`UNKNOWN_COLOUR`. A name
-    already taken by another spec class is an error (the same class again replaces its entry, e.g. on a reload)."""
+                  code: str | None = None, colour: str | None = None, dark: bool = False,
+                  per_query: bool = True) -> Kind:
+    """Add a kind to the table. ``code`` defaults to the kind name, ``colour`` to :data:`UNKNOWN_COLOUR`;
+    ``per_query``: see :class:`Kind`. A name already taken by another spec class is an error (the same class again
+    replaces its entry, e.g. on a reload)."""
     if not (isinstance(spec, type) and issubclass(spec, KernelSpec) and dataclasses.is_dataclass(spec)
             and isinstance(getattr(spec, "kind", None), str) and spec.kind):
         raise TypeError(f"register_kind expects a KernelSpec dataclass with a 'kind' name, got {spec!r}")
@@ -66,7 +72,7 @@ def register_kind(spec: type[KernelSpec], reference: KernelFn, fast: KernelFn | 
             raise TypeError(f"register_kind({spec.kind!r}): {name} must be a function, got {fn!r}")
     if spec.kind in KINDS and KINDS[spec.kind].spec is not spec:
         raise ValueError(f"kernel kind {spec.kind!r} is already registered by {KINDS[spec.kind].spec.__module__}")
-    entry = Kind(spec, reference, fast, code or spec.kind, colour or UNKNOWN_COLOUR, dark)
+    entry = Kind(spec, reference, fast, code or spec.kind, colour or UNKNOWN_COLOUR, dark, per_query)
     KINDS[spec.kind] = entry
     return entry
 
@@ -85,22 +91,25 @@ def lookup(kind: str) -> Kind:
 
 def bytes_per_head(kind: str, fn: KernelFn, batch: int, num_tokens: int, head_dim: int) -> int:
     """Working memory one head of a call of ``fn`` (the implementation the dispatcher chose for ``kind``) holds,
-    for callers that size head chunks (the profiler): a fast path O(N·D) (output and its fp32 error); the reference
-    of a per-query kind an fp32 score block of one query chunk, which bounds every reference."""
-    if fn is not lookup(kind).reference:
+    for callers that size head chunks (the profiler): a fast path, or the reference of a kind that is not
+    :attr:`Kind.per_query`, O(N·D) (output and its fp32 error); the reference of a per-query kind an fp32 score
+    block of one query chunk."""
+    entry = lookup(kind)
+    if fn is not entry.reference or not entry.per_query:
         return 3 * 4 * batch * num_tokens * head_dim
     return 2 * 4 * batch * min(num_tokens, reference.QUERY_CHUNK) * num_tokens
 
 
 # The built-in kinds. Codes and a categorical palette (seaborn "deep"); skip is white: nothing is computed.
-register_kind(Dense, reference.dense, code="dense", colour="#4d4d4d", dark=True)
-register_kind(Skip, reference.skip, code="skip", colour="#ffffff")
-register_kind(Stride, reference.shared_keys, code="S", colour="#4c72b0", dark=True)
-register_kind(QProbeTopK, reference.qprobe_topk, code="Q", colour="#55a868")
+# Only dino_topk's reference is per-query; the others call SDPA on shared keys (broadcast_anchor: one frame's scores).
+register_kind(Dense, reference.dense, code="dense", colour="#4d4d4d", dark=True, per_query=False)
+register_kind(Skip, reference.skip, code="skip", colour="#ffffff", per_query=False)
+register_kind(Stride, reference.shared_keys, code="S", colour="#4c72b0", dark=True, per_query=False)
+register_kind(QProbeTopK, reference.qprobe_topk, code="Q", colour="#55a868", per_query=False)
 register_kind(DinoTopK, reference.dino_topk, code="D", colour="#c44e52", dark=True)
-register_kind(AnchorFrame, reference.shared_keys, code="anchor", colour="#8172b2", dark=True)
-register_kind(OwnFrame, reference.own_frame, code="frame", colour="#ccb974")
-register_kind(BroadcastAnchor, reference.broadcast_anchor, code="bcast", colour="#64b5cd")
+register_kind(AnchorFrame, reference.shared_keys, code="anchor", colour="#8172b2", dark=True, per_query=False)
+register_kind(OwnFrame, reference.own_frame, code="frame", colour="#ccb974", per_query=False)
+register_kind(BroadcastAnchor, reference.broadcast_anchor, code="bcast", colour="#64b5cd", per_query=False)
 
 
 # ---- specs from profiles ----------------------------------------------------------------------------------------

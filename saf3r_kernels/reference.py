@@ -2,7 +2,7 @@
 
 Each function takes one head group: q, k, v ``[B, Hg, N, D]`` (all heads of the group share the spec), the spec
 and the per-input :class:`KernelContext`, and returns ``[B, Hg, N, D]`` in v's dtype. Shared-key kinds gather the
-kept keys once and call SDPA on the compact K/V; the per-query kinds compute softmax in fp32.
+kept keys once and call SDPA on the compact K/V; the per-query kind (dino_topk) computes softmax in fp32.
 """
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ from .context import KernelContext
 from .specs import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip,
                     Stride)
 
-# Patch queries per chunk in the per-query kinds; bounds the gathered-key buffer.
+# Patch queries per chunk in the per-query kind (dino_topk); bounds its score and mask blocks.
 QUERY_CHUNK = 1024
 
 

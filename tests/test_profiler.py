@@ -463,3 +463,20 @@ def test_cli_profile_da3_small_random_init(tmp_path, capsys):
     assert len(search["nmse"]["chosen"]) == 4 and all(len(row) == 6 for row in search["nmse"]["chosen"])
     assert cli_main(["inspect", str(out)]) == 0
     assert "per-head NMSE" in capsys.readouterr().out
+
+
+def test_head_chunks_use_the_per_query_bound_only_for_a_per_query_reference():
+    # On the GPU q-probe runs its reference (SDPA on each head's kept keys: O(N·D) a head), which was sized as if
+    # it held dino_topk's per-query score block: one head per call at 128 frames of 37x37.
+    from saf3r_kernels.kinds import KINDS, bytes_per_head, lookup
+    n, d = VGGT_128.num_tokens, 64
+    flat = 3 * 4 * n * d
+    assert bytes_per_head("qprobe_topk", lookup("qprobe_topk").reference, 1, n, d) == flat
+    assert bytes_per_head("dino_topk", lookup("dino_topk").reference, 1, n, d) == 2 * 4 * 1024 * n > (1 << 30)
+    assert bytes_per_head("dino_topk", lambda *args: None, 1, n, d) == flat  # a fast path
+    assert {name for name, kind in KINDS.items() if not kind.per_query} == {  # plugin kinds default to per-query
+        "dense", "skip", "stride", "qprobe_topk", "anchor_frame", "own_frame", "broadcast_anchor"}
+    search = HeadSearch(1, 16, 64, 0.85, layout=VGGT_128, backend="reference")
+    q = torch.empty(1, 16, 0, 64)  # the chunk rule reads only the device
+    assert search._heads_per_chunk(QProbeTopK(stride=18), q, 1, n, d) == (1 << 30) // flat == 7
+    assert search._heads_per_chunk(DinoTopK(topk=4), q, 1, n, d) == 1

@@ -24,8 +24,10 @@ def saf3r_register_adapters(register):
 @hookspec
 def saf3r_register_kernels(register):
     """Register extra kernel kinds by calling ``register(spec_class, reference_fn, fast=None, *, code=None,
-    colour=None, dark=False)`` (:func:`saf3r_kernels.kinds.register_kind`): ``spec_class`` a frozen
+    colour=None, dark=False, per_query=True)`` (:func:`saf3r_kernels.kinds.register_kind`): ``spec_class`` a frozen
     :class:`saf3r_kernels.KernelSpec` subclass with a unique ``kind``; ``reference_fn(spec, q, k, v, ctx) -> out``
     its PyTorch implementation on ``[B, H, N, D]`` head groups; ``fast`` the same for CUDA tensors (used there by
-    the ``auto`` and ``fast`` backends); ``code`` / ``colour`` how ``saf3r inspect`` and the report draw it.
+    the ``auto`` and ``fast`` backends); ``code`` / ``colour`` how ``saf3r inspect`` and the report draw it;
+    ``per_query=False`` where the reference holds O(N·D) a head (SDPA on shared keys), so that the profiler scores
+    more heads a call.
     A spec that reads DINO features says so with ``needs_dino_features`` (the patch then installs the DINO tap)."""
