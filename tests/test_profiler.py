@@ -301,6 +301,8 @@ def test_each_scene_ends_with_a_stderr_line_splitting_its_time(toy, capsys):
     for line in lines:
         slowest = [item.rsplit(" ", 2)[0] for item in line.split("; slowest: ")[1].split(", ")]
         assert len(slowest) == 3 and set(slowest) <= labels
+        assert "(the dense attention they are scored against: " in line
+    assert 0 < prof.search["dense_attention_s"] < sum(timing["scene_s"])
     profile_model(toy, toy_scenes(1), sparsity=0.75, adapter=ToyAdapter(), progress=False)
     assert capsys.readouterr().err == ""  # progress=False: silent
 

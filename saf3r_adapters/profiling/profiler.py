@@ -205,6 +205,7 @@ class HeadSearch:
         self.candidate_seconds: dict[str, float] | None = {} if time_candidates else None
         self.first_score_s: float | None = None
         self.score_s = 0.0
+        self.dense_s = 0.0  # the dense attention the scores are read against (timed with the candidates)
         if layout is not None:
             self._setup(layout)
 
@@ -322,6 +323,15 @@ class HeadSearch:
         self.score_s += seconds
         if self.first_score_s is None:  # the first layer compiles and autotunes the kernels (first calls)
             self.first_score_s = seconds
+
+    def timed_dense(self, run: Callable[[], torch.Tensor], like: torch.Tensor) -> torch.Tensor:
+        """``run()``, the layer's dense attention, timed into ``dense_s`` when candidates are timed: the yardstick
+        their scoring time is read against (the latency table prices each at a share of it)."""
+        clock = self._clock(like)
+        out = run()
+        if self.candidate_seconds is not None:
+            self.dense_s += self._clock(like) - clock
+        return out
 
     def _clock(self, q: torch.Tensor) -> float:
         if self.candidate_seconds is None:
@@ -488,7 +498,8 @@ class HeadSearch:
                 "best_nmse": [[_round(nmse[l, h, c]) for h, c in enumerate(row)] for l, row in enumerate(selection.best)],
                 "cost": [[_round(costs[c]) for c in row] for row in choice],
             },
-            **({"candidate_seconds": {k: round(v, 3) for k, v in self.candidate_seconds.items()}}
+            **({"candidate_seconds": {k: round(v, 3) for k, v in self.candidate_seconds.items()},
+                "dense_attention_s": round(self.dense_s, 3)}
                if self.candidate_seconds is not None else {}),
             "timing": {"first_layer_s": round(self.first_score_s or 0.0, 3),
                        "scoring_s": round(self.score_s, 3), **(timing or {})},
@@ -615,7 +626,8 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
             bar.set_description(f"profiling scene {i}")
             ctx = KernelContext(layout, dino_features)  # one per scene, shared by its layers as at inference
             for layer, (q, k, v) in enumerate(layers):
-                search.score(layer, q, k, v, run_layer(dense_plan, q, k, v, ctx, backend), ctx)
+                search.score(layer, q, k, v, search.timed_dense(lambda: run_layer(dense_plan, q, k, v, ctx, backend),
+                                                                q), ctx)
                 bar.update(1)
             bar.note(clock.scene_done(f"scene {i}"))
     finally:
@@ -684,7 +696,7 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
     def attend_factory(site, plan, context):
         def attend(q, k, v):
             ctx = context()
-            out = run_layer(plan, q, k, v, ctx, backend)  # the dense plan: bitwise upstream's SDPA
+            out = search.timed_dense(lambda: run_layer(plan, q, k, v, ctx, backend), q)  # bitwise upstream's SDPA
             search.score(site.layer, q, k, v, out, ctx)
             bar.update(1)
             return out
@@ -748,7 +760,7 @@ class _Clock:
         self.start = self.last = time.perf_counter()
         self.scene_s: list[float] = []
         self.scene_scoring_s: list[float] = []
-        self._scored_s = 0.0
+        self._scored_s = self._dense_s = 0.0
         self._candidate_s: dict[str, float] = {}
         if torch.cuda.is_available():
             torch.cuda.reset_peak_memory_stats()
@@ -769,7 +781,9 @@ class _Clock:
             spent = {label: s - self._candidate_s.get(label, 0.0) for label, s in spent_in_all.items()}
             self._candidate_s = dict(spent_in_all)
             slowest = sorted(spent.items(), key=lambda item: -item[1])[:3]
-            line += "; slowest: " + ", ".join(f"{label} {s:.2f} s" for label, s in slowest)
+            dense, self._dense_s = self.search.dense_s - self._dense_s, self.search.dense_s
+            line += (f" (the dense attention they are scored against: {dense:.2f} s); slowest: "
+                     + ", ".join(f"{label} {s:.2f} s" for label, s in slowest))
         return line
 
     def record(self) -> dict[str, Any]:
