@@ -767,7 +767,7 @@ class _Clock:
 
     def scene_done(self, name: str) -> str:
         """Close scene ``name``; returns its line: wall time, the share spent scoring candidates and, when the
-        search times candidates, the three slowest in this scene."""
+        search times candidates, the dense attention they were scored against and the three slowest."""
         if torch.cuda.is_available():
             torch.cuda.synchronize()
         now = time.perf_counter()
