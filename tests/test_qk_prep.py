@@ -217,8 +217,9 @@ def test_fused_prep_applies_to_every_global_layer_of_the_full_size_models(model_
 
 
 def test_fused_prep_that_cannot_run_warns_once_and_runs_upstream(monkeypatch):
-    """``SAF3R_QK_PREP=fused`` on CPU tensors (no interpreter), or on an attention whose norms the kernel does not
-    reproduce: upstream's ops run (bitwise the module's output) and one warning per reason says so."""
+    """``SAF3R_QK_PREP=fused`` on CPU tensors (no interpreter), on an attention whose norms the kernel does not
+    reproduce, or with a Triton that is found but does not import: upstream's ops run (bitwise the module's output)
+    and one warning per reason says which."""
     from torch.nn.functional import scaled_dot_product_attention as sdpa
 
     from saf3r_adapters.kit import attention as kit_attention
@@ -265,6 +266,14 @@ def test_fused_prep_that_cannot_run_warns_once_and_runs_upstream(monkeypatch):
     monkeypatch.setenv("TRITON_INTERPRET", "1")  # the forward's device test passes; the kernel is never reached
     attn = attention(RMSNorm)
     with pytest.warns(UserWarning, match="Module's q/k norms, RoPE or head dim are not ones the kernel reproduces"):
+        out = kit_attention.dinov2_attention_forward(attn, sdpa)(x, pos)
+    torch.testing.assert_close(out, upstream_output(attn, x, pos), rtol=0, atol=0)
+
+    attn = attention(nn.LayerNorm)  # one the kernel reproduces, with a Triton that is found but does not import
+    import saf3r_kernels
+    monkeypatch.setitem(sys.modules, "saf3r_kernels.triton_qk", None)  # `import` of a None entry: ImportError
+    monkeypatch.delattr(saf3r_kernels, "triton_qk", raising=False)  # (an earlier import left it on the package)
+    with pytest.warns(UserWarning, match="Triton is installed but saf3r_kernels.triton_qk does not import"):
         out = kit_attention.dinov2_attention_forward(attn, sdpa)(x, pos)
     torch.testing.assert_close(out, upstream_output(attn, x, pos), rtol=0, atol=0)
 

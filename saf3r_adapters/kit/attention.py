@@ -87,8 +87,13 @@ def fused_prep_applies(attn: nn.Module) -> bool:
     """Whether :func:`fused_qk_prep` reproduces ``attn``: Triton installed, q/k norms a LayerNorm over the head or
     Identity, no RoPE or one of :data:`ROPE2D_TABLES`'s, a head dim of 4 × a power of two. Decided without importing
     Triton (found, not loaded): a patch asks it of every frame-local module, in the default mode too."""
+    return fused_prep_mismatch(attn) is None
+
+
+def fused_prep_mismatch(attn: nn.Module) -> str | None:
+    """Why :func:`fused_prep_applies` is False for ``attn``, in words; None where it is True."""
     if importlib.util.find_spec("triton") is None:  # Triton is optional (saf3r[fast])
-        return False
+        return "Triton is not installed"
     head_dim = dinov2_head_dim(attn)
 
     def fits(norm):
@@ -97,8 +102,10 @@ def fused_prep_applies(attn: nn.Module) -> bool:
 
     rope = getattr(attn, "rope", None)
     quarter = head_dim // 4
-    return (fits(attn.q_norm) and fits(attn.k_norm) and (rope is None or _rope_tables(rope) is not None)
-            and head_dim % 4 == 0 and quarter & (quarter - 1) == 0)
+    if (fits(attn.q_norm) and fits(attn.k_norm) and (rope is None or _rope_tables(rope) is not None)
+            and head_dim % 4 == 0 and quarter & (quarter - 1) == 0):
+        return None
+    return f"{type(attn).__name__}'s q/k norms, RoPE or head dim are not ones the kernel reproduces"
 
 
 def dinov2_head_dim(attn: nn.Module) -> int:
@@ -163,9 +170,9 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
             else:
                 if fused is _UNRESOLVED:
                     fused = fused_qk_prep(attn, cast_qk_to_v)
-                    unfused_reason = ("Triton is not installed" if importlib.util.find_spec("triton") is None
-                                      else f"{type(attn).__name__}'s q/k norms, RoPE or head dim are not ones the "
-                                      "kernel reproduces")
+                    # Where the module fits, the one way left to None is a Triton that is found but fails to import.
+                    unfused_reason = (fused_prep_mismatch(attn)
+                                      or "Triton is installed but saf3r_kernels.triton_qk does not import")
                 if fused is None:
                     _upstream_prep_instead(unfused_reason)
                 else:  # the tables once per forward, not per head chunk
