@@ -1,6 +1,6 @@
 """Cold-process cost of saf3r's kernels: what a user's first forward pays, in fresh processes.
 
-Per model, six child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
+Per model, seven child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
 
 1. ``empty_cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
    then dense twice.
@@ -19,11 +19,15 @@ Per model, six child processes (or those `--processes` names) share one Triton c
 6. ``warm_cache_dense_first_sparse_per_head``: as 3, with saf3r's SDPA calls on kept keys made one head at a time
    (``SAF3R_SPARSE_SDPA=per_head``): cuDNN kept, and planning as many shapes as the layer has kept-key counts, not
    each times every run width. Against 3 and 5: whether fewer shapes is enough, at no loss in the warm forward.
+7. ``warm_cache_dense_first_sparse_per_head_avoid_recompile``: as 6, with torch's ``TORCH_CUDNN_SDPA_AVOID_RECOMPILE=1``
+   (:data:`AVOID_RECOMPILE`): the per-head calls on BSHD views (``saf3r_kernels.attend.one_head``) then plan once per
+   power-of-two class of kept-key counts, not per count.
 
 Reported per process and configuration: the first and second forward's latency (CUDA events, after a
 synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; the number of
 kernels in the cache; the SDPA calls of a first forward and their distinct shapes (q, k, v), which cuDNN plans one
-each. Random-init full-size models, fp32 weights under bf16 autocast, VGGT on the lean path.
+each; of those, the calls in the BSHD layout the AVOID_RECOMPILE path takes and their distinct keys with the
+sequence lengths rounded up to powers of two (what that path plans; the model's own dense calls are not BSHD). Random-init full-size models, fp32 weights under bf16 autocast, VGGT on the lean path.
 
 Usage, from the repo root on the GPU machine::
 
@@ -48,13 +52,19 @@ from contextlib import nullcontext
 from pathlib import Path
 
 
-PROCESSES = (  # name, at the first S (else the second), forward order, SDPA backends, $SAF3R_SPARSE_SDPA
-    ("empty_cache", True, "saf3r,dense", "default", "default"),
-    ("warm_cache_new_s", False, "saf3r,dense", "default", "default"),
-    ("warm_cache_dense_first", False, "dense,saf3r", "default", "default"),
-    ("warm_cache_dense_first_flash", False, "dense,saf3r", "flash", "default"),
-    ("warm_cache_dense_first_sparse_flash", False, "dense,saf3r", "default", "flash"),
-    ("warm_cache_dense_first_sparse_per_head", False, "dense,saf3r", "default", "per_head"),
+AVOID_RECOMPILE = {"TORCH_CUDNN_SDPA_AVOID_RECOMPILE": "1"}
+"""torch's opt-in (pytorch/pytorch#155958, experimental): cuDNN plans keyed on sequence lengths rounded up to powers
+of two, for SDPA calls whose q, k, v and output are BSHD in memory; read once per process, at its first such call."""
+
+PROCESSES = (  # name, at the first S (else the second), forward order, SDPA backends, $SAF3R_SPARSE_SDPA, more env
+    ("empty_cache", True, "saf3r,dense", "default", "default", {}),
+    ("warm_cache_new_s", False, "saf3r,dense", "default", "default", {}),
+    ("warm_cache_dense_first", False, "dense,saf3r", "default", "default", {}),
+    ("warm_cache_dense_first_flash", False, "dense,saf3r", "flash", "default", {}),
+    ("warm_cache_dense_first_sparse_flash", False, "dense,saf3r", "default", "flash", {}),
+    ("warm_cache_dense_first_sparse_per_head", False, "dense,saf3r", "default", "per_head", {}),
+    ("warm_cache_dense_first_sparse_per_head_avoid_recompile", False, "dense,saf3r", "default", "per_head",
+     AVOID_RECOMPILE),
 )
 
 
@@ -79,10 +89,14 @@ def child(args) -> dict:
     # cuDNN plans once per new shape, so the distinct shapes are what a new S costs it.
     import torch.nn.functional as F
 
-    real_sdpa, sdpa_seen = F.scaled_dot_product_attention, []
+    real_sdpa, sdpa_seen, bshd_seen = F.scaled_dot_product_attention, [], []
 
     def counted_sdpa(q, k, v, *rest, **kw):
         sdpa_seen.append((tuple(q.shape), tuple(k.shape), tuple(v.shape)))
+        # The layout torch's AVOID_RECOMPILE path takes (MHA.cpp's use_ragged_in_dense), with its rounded key.
+        if all(x.dim() == 4 and x.transpose(1, 2).is_contiguous() for x in (q, k, v)):
+            bshd_seen.append(tuple((*x.shape[:2], _round_up_power2(x.shape[2]), x.shape[3], *x.stride()[1:])
+                                   for x in (q, k, v)))
         return real_sdpa(q, k, v, *rest, **kw)
 
     F.scaled_dot_product_attention = counted_sdpa
@@ -116,14 +130,21 @@ def child(args) -> dict:
             handle = saf3r.patch(model, profile, adapter=adapter) if label == "saf3r" else nullcontext()
             with handle:
                 sdpa_seen.clear()
+                bshd_seen.clear()
                 first = forward()
                 calls, shapes = len(sdpa_seen), len(set(sdpa_seen))
+                bshd_calls, bshd_keys = len(bshd_seen), len(set(bshd_seen))
                 second = forward()
             record[label] = {"first": first, "second": second,
                              "first_over_second": first["host_s"] / second["host_s"],
-                             "sdpa_calls": calls, "sdpa_shapes": shapes}
+                             "sdpa_calls": calls, "sdpa_shapes": shapes,
+                             "sdpa_bshd_calls": bshd_calls, "sdpa_bshd_rounded_keys": bshd_keys}
     record["card"] = torch.cuda.get_device_name(device) if cuda else "cpu"
     return record
+
+
+def _round_up_power2(n: int) -> int:
+    return 1 << max(0, n - 1).bit_length()
 
 
 def main(argv=None) -> int:
@@ -153,7 +174,7 @@ def main(argv=None) -> int:
         cache = tempfile.mkdtemp(prefix=f"triton-cache-{model}-")
         env = {**os.environ, "TRITON_CACHE_DIR": cache}
         runs = {}
-        for name, first_size, order, sdpa, sparse_sdpa in PROCESSES:
+        for name, first_size, order, sdpa, sparse_sdpa, more_env in PROCESSES:
             if name not in args.processes:
                 continue
             frames = args.frames[0] if first_size else args.frames[1]
@@ -162,7 +183,8 @@ def main(argv=None) -> int:
                                    "--order", order, "--sdpa", sdpa, "--profile", args.profile,
                                    "--device", args.device, *(["--tiny"] if args.tiny else []),
                                    "--upstream-path", *args.upstream_path],
-                                  env={**env, "SAF3R_SPARSE_SDPA": sparse_sdpa}, capture_output=True, text=True)
+                                  env={**env, "SAF3R_SPARSE_SDPA": sparse_sdpa, **more_env}, capture_output=True,
+                                  text=True)
             if proc.returncode != 0:
                 runs[name] = {"error": proc.stderr.strip().splitlines()[-1] if proc.stderr.strip() else "failed"}
                 print(proc.stderr[-3000:], file=sys.stderr)
@@ -170,6 +192,7 @@ def main(argv=None) -> int:
             runs[name] = json.loads(proc.stdout.strip().splitlines()[-1])
             runs[name]["process_s"] = time.perf_counter() - started
             runs[name]["order"] = order
+            runs[name]["env"] = more_env
             runs[name]["cached_kernels"] = sum(1 for p in Path(cache).rglob("*.cubin"))
         if "saf3r" in runs.get("empty_cache", {}):
             first = runs["empty_cache"]["saf3r"]

@@ -16,7 +16,8 @@ import torch.nn.functional as F
 SPARSE_SDPA_CHOICES = ("default", "flash", "per_head")
 """``default``: torch picks the backend (cuDNN first on Hopper). ``flash``: flash, then memory-efficient, then math
 (the last two where flash does not take the inputs, e.g. fp32 or a head dim over 256). ``per_head``: torch's
-choice, one call per head (each head's math is the same as in one call; one head's output more is alive)."""
+choice, one call per head (each head's math is the same as in one call; one head's output more is alive), on
+views laid out for ``TORCH_CUDNN_SDPA_AVOID_RECOMPILE=1`` (:func:`one_head`)."""
 
 
 def sparse_sdpa_choice() -> str:
@@ -43,11 +44,25 @@ def attend(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
 
 def _per_head(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
     # The first head's call gives the output dtype (autocast may cast); the others write into their slice.
-    first = F.scaled_dot_product_attention(q[..., :1, :, :], k[..., :1, :, :], v[..., :1, :, :])
+    first = F.scaled_dot_product_attention(*(one_head(x, 0) for x in (q, k, v)))
     out = first.new_empty(*first.shape[:-3], q.shape[-3], *first.shape[-2:])
     out[..., :1, :, :] = first
     del first
     for h in range(1, q.shape[-3]):
-        out[..., h:h + 1, :, :] = F.scaled_dot_product_attention(q[..., h:h + 1, :, :], k[..., h:h + 1, :, :],
-                                                                 v[..., h:h + 1, :, :])
+        out[..., h:h + 1, :, :] = F.scaled_dot_product_attention(*(one_head(x, h) for x in (q, k, v)))
     return out
+
+
+def one_head(x: torch.Tensor, h: int) -> torch.Tensor:
+    """Head ``h`` of ``x [..., H, L, D]`` as a ``[..., 1, L, D]`` view of the same memory, its head stride set to D
+    where its ``(L, D)`` rows are contiguous.
+
+    Why: with one head, such a view is BSHD in memory with a stride that depends on D alone, which is what torch's
+    opt-in ``TORCH_CUDNN_SDPA_AVOID_RECOMPILE=1`` needs to key cuDNN's plans on sequence lengths rounded up to powers
+    of two (the slice's own head stride, L·D, would put the exact length back in the key). The stride of a size-one
+    dim addresses nothing, so the values and every backend's result are the same."""
+    head = x[..., h:h + 1, :, :]
+    length, dim = head.shape[-2:]
+    if head.stride(-1) == 1 and (head.stride(-2) == dim or length == 1):
+        head = head.as_strided(head.shape, (*head.stride()[:-3], dim, dim, 1))
+    return head

@@ -1,4 +1,4 @@
-"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the six processes run, each in its order and
+"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the seven processes run, each in its order and
 SDPA setting, and the report holds every first/second forward."""
 import json
 import subprocess
@@ -23,7 +23,8 @@ def test_cold_start_cpu_smoke(tmp_path):
                 "warm_cache_dense_first": ("dense,saf3r", "default", "default", 3),
                 "warm_cache_dense_first_flash": ("dense,saf3r", "flash", "default", 3),
                 "warm_cache_dense_first_sparse_flash": ("dense,saf3r", "default", "flash", 3),
-                "warm_cache_dense_first_sparse_per_head": ("dense,saf3r", "default", "per_head", 3)}
+                "warm_cache_dense_first_sparse_per_head": ("dense,saf3r", "default", "per_head", 3),
+                "warm_cache_dense_first_sparse_per_head_avoid_recompile": ("dense,saf3r", "default", "per_head", 3)}
     for name, (order, sdpa, sparse_sdpa, frames) in expected.items():
         run = runs[name]
         assert (run["order"], run["sdpa"], run["sparse_sdpa"], run["frames"]) == (order, sdpa, sparse_sdpa, frames), \
@@ -36,6 +37,13 @@ def test_cold_start_cpu_smoke(tmp_path):
     # one call per head for the kernels' kept keys: more calls, no more shapes on this one-stride profile
     per_head, batched = runs["warm_cache_dense_first_sparse_per_head"]["saf3r"], runs["warm_cache_dense_first"]["saf3r"]
     assert per_head["sdpa_calls"] > batched["sdpa_calls"] and per_head["sdpa_shapes"] <= batched["sdpa_shapes"]
+    # The per-head calls (and only they) are in the BSHD layout torch's AVOID_RECOMPILE path takes; the model's
+    # own dense calls and the batched kernel calls are not.
+    assert per_head["sdpa_bshd_calls"] > 0
+    assert batched["sdpa_bshd_calls"] == 0 and runs["warm_cache_dense_first"]["dense"]["sdpa_bshd_calls"] == 0
+    assert 1 <= per_head["sdpa_bshd_rounded_keys"] <= per_head["sdpa_bshd_calls"]
+    assert runs["warm_cache_dense_first_sparse_per_head_avoid_recompile"]["env"] == {
+        "TORCH_CUDNN_SDPA_AVOID_RECOMPILE": "1"} and runs["warm_cache_dense_first_sparse_per_head"]["env"] == {}
     assert "compile_overhead_s" in runs
 
 

@@ -143,6 +143,25 @@ def test_sparse_sdpa_choice_picks_the_backends_and_rejects_an_unknown_one(monkey
         attend_module.attend(q, q, q)
 
 
+def test_per_head_views_are_bshd_with_a_head_stride_of_d():
+    """What ``TORCH_CUDNN_SDPA_AVOID_RECOMPILE=1`` needs of q, k, v to key cuDNN's plans on rounded lengths: BSHD in
+    memory (``x.transpose(1, 2).is_contiguous()``) and no stride that holds the exact length. A head's slice of a
+    gathered K (or of q) gets it as a view of the same memory; a strided view of the keys (a stride kernel's
+    ``k[:, :, ::s]``) is left as it is (not BSHD: torch keeps its exact-shape plans there)."""
+    from saf3r_kernels.attend import one_head
+
+    x = torch.randn(1, 3, 7, 8)
+    for h in range(3):
+        head = one_head(x, h)
+        assert head.shape == (1, 1, 7, 8) and head.stride()[1:] == (8, 8, 1) and head.data_ptr() == x[:, h].data_ptr()
+        assert head.transpose(1, 2).is_contiguous() and torch.equal(head, x[:, h:h + 1])
+    frames = x[:, :, :6].unflatten(2, (2, 3)).transpose(1, 2).flatten(0, 1)  # own_frame's [B·S, H, T, D] view
+    assert one_head(frames, 1).transpose(1, 2).is_contiguous() and one_head(frames, 1).stride()[1:] == (8, 8, 1)
+    strided = one_head(x[:, :, ::2], 0)
+    assert strided.stride() == x[:, :1, ::2].stride() and not strided.transpose(1, 2).is_contiguous()
+    assert one_head(x[:, :, :1], 2).stride()[1:] == (8, 8, 1)  # one key: its row stride addresses nothing either
+
+
 def test_block_diagonal_schedule_takes_only_its_own_tile_size():
     pytest.importorskip("triton", reason="Triton kernels need triton (pip install 'saf3r[fast]')")
     from saf3r_kernels import fast, triton_dino
