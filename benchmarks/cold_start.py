@@ -19,15 +19,16 @@ Per model, seven child processes (or those `--processes` names) share one Triton
 6. ``warm_cache_dense_first_sparse_per_head``: as 3, with saf3r's SDPA calls on kept keys made one head at a time
    (``SAF3R_SPARSE_SDPA=per_head``): cuDNN kept, and planning as many shapes as the layer has kept-key counts, not
    each times every run width. Against 3 and 5: whether fewer shapes is enough, at no loss in the warm forward.
-7. ``warm_cache_dense_first_sparse_per_head_avoid_recompile``: as 6, with torch's ``TORCH_CUDNN_SDPA_AVOID_RECOMPILE=1``
-   (:data:`AVOID_RECOMPILE`): the per-head calls on BSHD views (``saf3r_kernels.attend.one_head``) then plan once per
-   power-of-two class of kept-key counts, not per count.
+7. ``warm_cache_dense_first_sparse_per_head_avoid_recompile``: as 6, with torch's
+   ``TORCH_CUDNN_SDPA_AVOID_RECOMPILE=1`` (:data:`AVOID_RECOMPILE`): the per-head calls on BSHD views
+   (``saf3r_kernels.attend.one_head``) then plan once per power-of-two class of kept-key counts, not per count.
 
 Reported per process and configuration: the first and second forward's latency (CUDA events, after a
 synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; the number of
 kernels in the cache; the SDPA calls of a first forward and their distinct shapes (q, k, v), which cuDNN plans one
 each; of those, the calls in the BSHD layout the AVOID_RECOMPILE path takes and their distinct keys with the
-sequence lengths rounded up to powers of two (what that path plans; the model's own dense calls are not BSHD). Random-init full-size models, fp32 weights under bf16 autocast, VGGT on the lean path.
+sequence lengths rounded up to powers of two (what that path plans; the model's own dense calls are not BSHD).
+Random-init full-size models, fp32 weights under bf16 autocast, VGGT on the lean path.
 
 Usage, from the repo root on the GPU machine::
 
