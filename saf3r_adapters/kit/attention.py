@@ -151,7 +151,7 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
     qk_prep()  # a bad $SAF3R_QK_PREP fails when the forward is built (at patch time), not inside a forward
     chunked = getattr(attend, "takes_head_chunks", False)
     fused = _UNRESOLVED  # fused_qk_prep's result, resolved at the first forward that asks for it (imports Triton)
-    unfused_reason = ""  # why it is None, found once with it
+    unfused_reason = ""  # why it is None (then), found once with it
 
     def forward(x, *args, **kwargs):
         nonlocal fused, unfused_reason
@@ -170,9 +170,10 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
             else:
                 if fused is _UNRESOLVED:
                     fused = fused_qk_prep(attn, cast_qk_to_v)
-                    # Where the module fits, the one way left to None is a Triton that is found but fails to import.
-                    unfused_reason = (fused_prep_mismatch(attn)
-                                      or "Triton is installed but saf3r_kernels.triton_qk does not import")
+                    if fused is None:
+                        # Where the module fits, the one way left to None is a Triton found that fails to import.
+                        unfused_reason = (fused_prep_mismatch(attn)
+                                          or "Triton is installed but saf3r_kernels.triton_qk does not import")
                 if fused is None:
                     _upstream_prep_instead(unfused_reason)
                 else:  # the tables once per forward, not per head chunk
