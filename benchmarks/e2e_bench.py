@@ -385,7 +385,9 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
                         record["lean_kept_dtype"] = str(lean_path.handle.last_kept_dtype)
                     if profile is not None:
                         record["sparsity"] = profile.sparsity(layout_at(layout, frames))
-                    if record["status"] == "ok":
+                    # A warm-up that compiles (--compile-regions) is no estimate of the timed run: predicting
+                    # from it would skip timed runs that fit.
+                    if record["status"] == "ok" and not (warmup and args.compile_regions):
                         last[config.label] = record
                         if not warmup:
                             add_speedup(entry["runs"], record)

@@ -127,6 +127,29 @@ def test_e2e_bench_records_the_compiled_regions(tmp_path):
     assert bad.returncode == 2 and "--compile-regions" in bad.stderr.strip().splitlines()[-1]
 
 
+def test_a_compiling_warm_up_does_not_predict_the_timed_run(tmp_path):
+    """--budget skips a run predicted (from the configuration's last run) to end past it; with --compile-regions
+    the warm-up pays the compile, so it predicts nothing and the timed runs go ahead. A budget already spent shows
+    both: without compiled regions the timed runs are skipped, with them they run."""
+    from saf3r_vggt.adapter import VGGTAdapter
+
+    pytest.importorskip("vggt", reason=f"upstream VGGT is not installed: {VGGTAdapter.install_hint}")
+    base = [sys.executable, str(REPO / "benchmarks" / "e2e_bench.py"), "--device", "cpu", "--tiny", "--models",
+            "vggt", "--frames", "2", "--configs", "dense", "saf3r", "--profile", "uniform:stride,stride=4",
+            "--budget", "1e-9"]
+    statuses = {}
+    for name, extra in (("plain", []), ("compiled", ["--compile-regions", "frame_blocks", "--compile-backend",
+                                                      "eager"])):
+        out = tmp_path / f"{name}.json"
+        done = subprocess.run(base + ["--out", str(out)] + extra, capture_output=True, text=True, cwd=REPO,
+                              timeout=120)
+        assert done.returncode == 0, done.stderr[-3000:]
+        entry = json.loads(out.read_text())["models"]["vggt"]
+        assert {r["status"] for r in entry["warmup"]} == {"ok"}
+        statuses[name] = {r["config"]: r["status"] for r in entry["runs"]}
+    assert statuses == {"plain": {"dense": "skipped", "saf3r": "skipped"}, "compiled": {"dense": "ok", "saf3r": "ok"}}
+
+
 def test_qk_prep_modes_run_each_patched_configuration_once_per_mode(tmp_path):
     """--qk-prep upstream fused: every patched configuration twice (``LABEL`` and ``LABEL+fused``), each record
     naming its mode; an all-dense profile warms up at --dense-warmup-frames like dense (the fused kernel runs under
