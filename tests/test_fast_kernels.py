@@ -162,6 +162,18 @@ def test_per_head_views_are_bshd_with_a_head_stride_of_d():
     assert one_head(x[:, :, :1], 2).stride()[1:] == (8, 8, 1)  # one key: its row stride addresses nothing either
 
 
+def test_per_head_on_the_reference_own_frame_is_bitwise_the_batched_call(monkeypatch):
+    # The reference own_frame attends [B, H, S, T, D]: per_head loops over its frames (dim -3), one_head's views
+    # included; the same math per slice.
+    layout = TokenLayout(4, (3, 3), special_before=2)
+    q, k, v = torch.randn(3, 1, 2, layout.num_tokens, 8, generator=torch.Generator().manual_seed(0)).unbind(0)
+    outputs = []
+    for choice in ("default", "per_head"):
+        monkeypatch.setenv("SAF3R_SPARSE_SDPA", choice)
+        outputs.append(reference.own_frame(OwnFrame(), q, k, v, KernelContext(layout)))
+    assert torch.equal(*outputs)
+
+
 def test_block_diagonal_schedule_takes_only_its_own_tile_size():
     pytest.importorskip("triton", reason="Triton kernels need triton (pip install 'saf3r[fast]')")
     from saf3r_kernels import fast, triton_dino
@@ -348,15 +360,3 @@ def test_triton_kernel_under_interpreter(interpreter_results, name):
 
 if __name__ == "__main__":
     interpreter_child.run_cases(_interpreter_cases())
-
-
-def test_per_head_on_the_reference_own_frame_is_bitwise_the_batched_call(monkeypatch):
-    # The reference own_frame attends [B, H, S, T, D]: per_head loops over its frames (dim -3), one_head's views
-    # included; the same math per slice.
-    layout = TokenLayout(4, (3, 3), special_before=2)
-    q, k, v = torch.randn(3, 1, 2, layout.num_tokens, 8, generator=torch.Generator().manual_seed(0)).unbind(0)
-    outputs = []
-    for choice in ("default", "per_head"):
-        monkeypatch.setenv("SAF3R_SPARSE_SDPA", choice)
-        outputs.append(reference.own_frame(OwnFrame(), q, k, v, KernelContext(layout)))
-    assert torch.equal(*outputs)
