@@ -6,12 +6,13 @@
 #     bash benchmarks/make_carry.sh [SHARED]      # SHARED: the folder with upstream/ and reference/ (default: ../shared beside the checkout)
 set -euo pipefail
 shared=${1:-}
+if [[ -d "$shared" ]]; then shared=$(cd "$shared" && pwd); fi  # named from the caller's folder, used from the checkout
 cd "$(dirname "$0")/.."
-if [[ -n "$shared" ]]; then shared=$(cd "$OLDPWD" && cd "$shared" 2>/dev/null && pwd) || shared=${1}; else shared=../shared; fi
+shared=${shared:-../shared}
 dest=.upstream
 fail() { echo "make_carry: $*" >&2; exit 2; }
 [[ -d "$shared/upstream" ]] || fail "$shared/upstream not found (name the folder that holds upstream/ and reference/)"
-[[ -d "$shared/reference/seed-profiles" ]] || fail "$shared/reference/seed-profiles not found"
+compgen -G "$shared/reference/seed-profiles/*.json" >/dev/null || fail "no $shared/reference/seed-profiles/*.json found"
 [[ -x .venv/bin/python ]] || fail ".venv not found: run scripts/setup.sh first (it installs depth-anything-3)"
 sources=()
 for package in vggt/vggt pi3/pi3; do
