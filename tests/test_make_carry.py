@@ -74,7 +74,9 @@ def test_a_missing_source_is_one_line_exit_2_and_the_old_carry_stays(tmp_path):
     assert sorted(p.relative_to(repo) for p in (repo / ".upstream").rglob("*")) == before
     proc = _make(repo, tmp_path / "nowhere")
     assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1 and "nowhere" in proc.stderr
-    (shared / "reference" / "seed-profiles" / "vggt.json").unlink()
-    proc = _make(repo, shared)
+    no_profiles = _shared(tmp_path / "no_profiles")  # everything else there: the one problem is the one named
+    (no_profiles / "reference" / "seed-profiles" / "vggt.json").unlink()
+    proc = _make(repo, no_profiles)
     assert proc.returncode == 2 and proc.stderr.strip().splitlines() == [
-        f"make_carry: no {shared}/reference/seed-profiles/*.json found"]
+        f"make_carry: no {no_profiles}/reference/seed-profiles/*.json found"]
+    assert sorted(p.relative_to(repo) for p in (repo / ".upstream").rglob("*")) == before
