@@ -3,6 +3,8 @@ its estimates and lookup, where tables are found, the time-budgeted search and `
 import dataclasses
 import json
 import math
+import re
+from pathlib import Path
 
 import pytest
 
@@ -11,7 +13,7 @@ from saf3r_adapters.profiling import latency as latency_module
 from saf3r_adapters.cli import main as cli_main
 from saf3r_adapters.core.errors import Saf3rError
 from saf3r_adapters.profiling.latency import LatencyTable, device_name, latency_table, measure_latency_table
-from saf3r_adapters.profiling.profiler import profile_qkv
+from saf3r_adapters.profiling.profiler import HeadSearch, profile_qkv
 from saf3r_adapters.profiling.synthetic import planted_scene
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride,
                            TokenLayout)
@@ -213,3 +215,66 @@ def test_shipped_tables_load_and_price_every_default_candidate(path):
     for spec in EVERY_VARIANT:
         ratio = table.time_ratio(spec, layout, table.head_dim)
         assert 0 < ratio < table.time_ratio(Dense(), layout, table.head_dim) * 5, spec.label
+
+
+RUN4 = Path(__file__).resolve().parents[1] / "benchmarks" / "results" / "h200-2026-12-16-run4"
+
+
+def run4_rate() -> float:
+    """The steady seconds per layer and scene of run 4's profiler run (H200, FLOP budget, the default then): the
+    progress bar's last rate in its committed log."""
+    rates = re.findall(r"([0-9.]+)s/layer", (RUN4 / "profiler.log").read_text())
+    return float(rates[-1])
+
+
+def test_the_search_estimate_matches_run_4s_measured_rate():
+    # Run 4 scored VGGT's 24 x 16 heads at 128 frames of 37x37 under the FLOP budget with this table (the shipped
+    # H200 one is run 4's, byte for byte), at 2.93 s a layer and scene.
+    shipped = latency_module.SHIPPED_DIR / "latency-nvidia-h200.json"
+    assert shipped.read_bytes() == (RUN4 / "latency-card.json").read_bytes()
+    table = LatencyTable.load(shipped)
+    layout = TokenLayout(128, (37, 37), special_before=5)
+    flops = HeadSearch(24, 16, 64, 0.85, budget="flops", latency=table, layout=layout)
+    estimate = flops.scoring_estimate()
+    assert len(flops.candidates) == 21
+    assert estimate["layer_scene_s"] == pytest.approx(run4_rate(), rel=0.10)
+    assert estimate["dense_layer_s"] == pytest.approx(table.dense_s * (layout.num_tokens / 66624) ** 2, rel=1e-4)
+    # What it is made of: the dense reference, every candidate on every head (the q.k index's owner is head 0 of
+    # layer 0), the six index builds once per scene.
+    scored = sum(flops.time_costs)
+    builds = sum(flops.build_costs)
+    assert estimate["dense_layers"] == pytest.approx(1 + scored + builds / (16 * 24), rel=1e-5)
+    # The time budget leaves the DINO candidates out: under a fifth of the work.
+    timed = HeadSearch(24, 16, 64, 0.85, budget="time", latency=table, layout=layout).scoring_estimate()
+    assert timed["dense_layer_s"] == estimate["dense_layer_s"]
+    assert 1 < timed["dense_layers"] < estimate["dense_layers"] / 5
+    # No table, or no layout yet: no estimate.
+    assert HeadSearch(24, 16, 64, 0.85, layout=layout).scoring_estimate() is None
+    assert HeadSearch(24, 16, 64, 0.85, latency=table).scoring_estimate() is None
+
+
+def test_a_later_qk_index_owner_scores_fewer_heads_in_the_estimate(cpu_table):
+    layout = TokenLayout(8, (6, 6), special_before=2)
+    first = HeadSearch(4, 4, 64, 0.75, budget="flops", latency=cpu_table, layout=layout)
+    later = HeadSearch(4, 4, 64, 0.75, budget="flops", latency=cpu_table, layout=layout, qk_index_owner=(2, 1))
+    qk = [c for c, spec in enumerate(first.candidates) if getattr(spec, "source", None) == "qk"]
+    assert qk
+    # Owner (2, 1): layers 0-1 score no q.k head, layer 2 three, layer 3 four: 7 of 16.
+    missing = sum(first.time_costs[c] for c in qk) * (1 - 7 / 16)
+    assert later.scoring_estimate()["dense_layers"] == pytest.approx(
+        first.scoring_estimate()["dense_layers"] - missing, rel=1e-4)
+
+
+def test_the_search_says_its_estimate_once_on_stderr_and_records_it(cpu_table, capsys):
+    scenes = [planted().as_profiler_scene(), planted().as_profiler_scene()]
+    prof = profile_qkv(scenes, 2, 4, 64, sparsity=0.75, budget="time", latency=cpu_table, progress=True,
+                       measure_time=False)
+    lines = [line for line in capsys.readouterr().err.splitlines() if line.startswith("saf3r: estimated from ")]
+    estimate = prof.search["timing"]["estimate"]
+    assert len(lines) == 1 and f"{estimate['layer_scene_s']:.2f} s a layer and scene" in lines[0]
+    assert "for 2 scenes x 2 layers" in lines[0] and cpu_table.device in lines[0]
+    assert set(estimate) == {"dense_layers", "dense_layer_s", "layer_scene_s"}
+    silent = profile_qkv(scenes, 2, 4, 64, sparsity=0.75, budget="time", latency=cpu_table, measure_time=False)
+    assert capsys.readouterr().err == "" and silent.search["timing"]["estimate"] == estimate
+    untabled = profile_qkv(scenes, 2, 4, 64, sparsity=0.75, progress=True)
+    assert "estimated from" not in capsys.readouterr().err and "estimate" not in untabled.search["timing"]

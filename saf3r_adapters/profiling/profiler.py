@@ -267,6 +267,32 @@ class HeadSearch:
         """The cost the budget is in: :meth:`flop_cost` or :meth:`time_cost`."""
         return self.time_cost(spec) if self.budget_kind == "time" else self.flop_cost(spec)
 
+    def scoring_estimate(self) -> dict[str, float] | None:
+        """What the latency table predicts the search's attention work costs per global layer of one scene, on the
+        calibration layout (None without a table or before the layout is known): the dense reference, every
+        candidate on the heads it is scored on (:meth:`available`), and each per-input index build once per scene,
+        spread over the layers. ``dense_layers`` is that work in dense layers, ``dense_layer_s`` a dense layer's
+        time (the table's, scaled by dense FLOPs to this layout), ``layer_scene_s`` their product. The model's own
+        forward beyond global attention is not in it.
+
+        Why: how long a search takes is known before it runs. On run 4's H200 table, the FLOP budget's 21
+        candidates at 128 frames of 37×37 come to 9.4 dense layers, 2.85 s, where that run measured 2.93 s a
+        layer-scene (BENCHMARKS.md)."""
+        if self.latency is None or self.layout is None:
+            return None
+        heads = self.num_heads * self.num_layers
+        scored = sum(self.time_costs[c] * sum(len(range(self.num_heads)[self.available(layer, c)])
+                                              for layer in range(self.num_layers)) / heads
+                     for c in range(len(self.candidates)))
+        builds = {spec.index_key: self.build_costs[c] for c, spec in enumerate(self.candidates)
+                  if spec.index_key is not None}
+        dense_layers = 1.0 + scored + sum(builds.values()) / heads
+        table_layout = layout_from_dict(self.latency.layout)
+        dense_layer_s = self.latency.dense_s * (Dense().flops(self.layout, self.head_dim)
+                                                / Dense().flops(table_layout, self.latency.head_dim))
+        return {"dense_layers": _round(dense_layers), "dense_layer_s": _round(dense_layer_s),
+                "layer_scene_s": _round(dense_layers * dense_layer_s)}
+
     def available(self, layer: int, c: int) -> slice:
         """Heads of ``layer`` where candidate ``c`` can be scored as it runs: all, except for q·k DINO candidates
         (only from the index owner on: the owner layer's heads from the owner head, the later layers' all)."""
@@ -629,6 +655,8 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
                 search.score(layer, q, k, v, search.timed_dense(lambda: run_layer(dense_plan, q, k, v, ctx, backend),
                                                                 q), ctx)
                 bar.update(1)
+                if line := clock.estimate_note(len(scenes) if hasattr(scenes, "__len__") else None):
+                    bar.note(line)
             bar.note(clock.scene_done(f"scene {i}"))
     finally:
         bar.close()
@@ -699,6 +727,8 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
             out = search.timed_dense(lambda: run_layer(plan, q, k, v, ctx, backend), q)  # bitwise upstream's SDPA
             search.score(site.layer, q, k, v, out, ctx)
             bar.update(1)
+            if line := clock.estimate_note(len(calibration) if hasattr(calibration, "__len__") else None):
+                bar.note(line)
             return out
         return attend
 
@@ -762,8 +792,25 @@ class _Clock:
         self.scene_scoring_s: list[float] = []
         self._scored_s = self._dense_s = 0.0
         self._candidate_s: dict[str, float] = {}
+        self._estimated = False
         if torch.cuda.is_available():
             torch.cuda.reset_peak_memory_stats()
+
+    def estimate_note(self, scenes: int | None) -> str | None:
+        """Once, as soon as the calibration layout is known: the table's estimate of the search's attention work
+        (:meth:`HeadSearch.scoring_estimate`) as a line for stderr; None before, after, or without a table."""
+        if self._estimated or self.search.layout is None:
+            return None
+        self._estimated = True
+        estimate = self.search.scoring_estimate()
+        if estimate is None:
+            return None
+        layers = self.search.num_layers
+        total = (f"; about {estimate['layer_scene_s'] * scenes * layers / 60:.1f} min for {scenes} scenes x "
+                 f"{layers} layers" if scenes else "")
+        return (f"saf3r: estimated from {self.search.latency.describe()}: {estimate['layer_scene_s']:.2f} s a layer "
+                f"and scene ({estimate['dense_layers']:.1f} dense layers of {estimate['dense_layer_s'] * 1e3:.0f} ms)"
+                f"{total}, the model's forward and first-call compiles not included")
 
     def scene_done(self, name: str) -> str:
         """Close scene ``name``; returns its line: wall time, the share spent scoring candidates and, when the
@@ -789,6 +836,9 @@ class _Clock:
     def record(self) -> dict[str, Any]:
         record = {"total_s": round(time.perf_counter() - self.start, 3), "scene_s": self.scene_s,
                   "scene_scoring_s": self.scene_scoring_s}
+        estimate = self.search.scoring_estimate()
+        if estimate is not None:
+            record["estimate"] = estimate
         if torch.cuda.is_available():
             record["peak_cuda_memory_gib"] = round(torch.cuda.max_memory_allocated() / 2 ** 30, 3)
             record["cuda_device"] = torch.cuda.get_device_name()
