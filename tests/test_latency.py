@@ -13,7 +13,7 @@ from saf3r_adapters.profiling import latency as latency_module
 from saf3r_adapters.cli import main as cli_main
 from saf3r_adapters.core.errors import Saf3rError
 from saf3r_adapters.profiling.latency import LatencyTable, device_name, latency_table, measure_latency_table
-from saf3r_adapters.profiling.profiler import HeadSearch, profile_qkv
+from saf3r_adapters.profiling.profiler import HeadSearch, layout_from_dict, profile_qkv
 from saf3r_adapters.profiling.synthetic import planted_scene
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride,
                            TokenLayout)
@@ -234,20 +234,22 @@ def test_the_search_estimate_matches_run_4s_measured_rate():
     assert shipped.read_bytes() == (RUN4 / "latency-card.json").read_bytes()
     table = LatencyTable.load(shipped)
     layout = TokenLayout(128, (37, 37), special_before=5)
-    flops = HeadSearch(24, 16, 64, 0.85, budget="flops", latency=table, layout=layout)
-    estimate = flops.scoring_estimate()
-    assert len(flops.candidates) == 21
+    flop_search = HeadSearch(24, 16, 64, 0.85, budget="flops", latency=table, layout=layout)
+    estimate = flop_search.scoring_estimate()
+    assert len(flop_search.candidates) == 21
     assert estimate["layer_scene_s"] == pytest.approx(run4_rate(), rel=0.10)
-    assert estimate["dense_layer_s"] == pytest.approx(table.dense_s * (layout.num_tokens / 66624) ** 2, rel=1e-4)
+    table_tokens = layout_from_dict(table.layout).num_tokens  # 64 frames of 5 + 28x37
+    assert estimate["dense_layer_s"] == pytest.approx(table.dense_s * (layout.num_tokens / table_tokens) ** 2,
+                                                      rel=1e-4)
     # What it is made of: the dense reference, every candidate on every head (the q.k index's owner is head 0 of
     # layer 0), the six index builds once per scene.
-    scored = sum(flops.time_costs)
-    builds = sum(flops.build_costs)
+    scored = sum(flop_search.time_costs)
+    builds = sum(flop_search.build_costs)
     assert estimate["dense_layers"] == pytest.approx(1 + scored + builds / (16 * 24), rel=1e-5)
     # The time budget leaves the DINO candidates out: under a fifth of the work.
-    timed = HeadSearch(24, 16, 64, 0.85, budget="time", latency=table, layout=layout).scoring_estimate()
-    assert timed["dense_layer_s"] == estimate["dense_layer_s"]
-    assert 1 < timed["dense_layers"] < estimate["dense_layers"] / 5
+    time_estimate = HeadSearch(24, 16, 64, 0.85, budget="time", latency=table, layout=layout).scoring_estimate()
+    assert time_estimate["dense_layer_s"] == estimate["dense_layer_s"]
+    assert 1 < time_estimate["dense_layers"] < estimate["dense_layers"] / 5
     # No table, or no layout yet: no estimate.
     assert HeadSearch(24, 16, 64, 0.85, layout=layout).scoring_estimate() is None
     assert HeadSearch(24, 16, 64, 0.85, latency=table).scoring_estimate() is None
