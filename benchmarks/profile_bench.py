@@ -177,6 +177,8 @@ def main(argv=None) -> int:
         "budget": search["budget"],
         "num_candidates": len(search["candidates"]), **result,
         "candidate_s": search.get("candidate_seconds"), "cost": search["cost"],
+        # Per scene and in all, with the latency table's estimate of a layer-scene beside them (where one is found).
+        "timing": search["timing"],
         "peak_memory_gib": torch.cuda.max_memory_allocated() / 2 ** 30 if cuda else None,
         "device": torch.cuda.get_device_name(0) if cuda else "cpu", "torch": torch.__version__,
         "python": platform.python_version(),

@@ -27,6 +27,7 @@ def check(report, mode):
     measured = report["cost"]["measured"]
     assert measured["profile"] > 0 and measured["baseline"] > 0 and measured["device"].startswith("cpu")
     assert report["total_s"] > 0 and report["device"] == "cpu" and report["kinds"]
+    assert len(report["timing"]["scene_s"]) == 2  # the search record's timing, its estimate where a table was found
 
 
 def test_profile_bench_synthetic_cpu_smoke(tmp_path):
