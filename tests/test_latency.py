@@ -280,3 +280,21 @@ def test_the_search_says_its_estimate_once_on_stderr_and_records_it(cpu_table, c
     assert capsys.readouterr().err == "" and silent.search["timing"]["estimate"] == estimate
     untabled = profile_qkv(scenes, 2, 4, 64, sparsity=0.75, progress=True)
     assert "estimated from" not in capsys.readouterr().err and "estimate" not in untabled.search["timing"]
+
+
+def test_dense_and_forward_time_scale_the_measured_dense_layer(cpu_table):
+    table_layout = layout_from_dict(cpu_table.layout)
+    assert cpu_table.dense_time(table_layout, cpu_table.num_heads, cpu_table.head_dim) == pytest.approx(
+        cpu_table.dense_s)
+    layout = TokenLayout(32, (6, 6), special_before=1)  # 4x the tokens: 16x the FLOPs; twice the heads
+    assert cpu_table.dense_time(layout, 2 * cpu_table.num_heads, cpu_table.head_dim) == pytest.approx(
+        cpu_table.dense_s * 2 * Dense().flops(layout, cpu_table.head_dim)
+        / Dense().flops(table_layout, cpu_table.head_dim))
+    qk4, qk4_b = DinoTopK(topk=4, source="qk"), DinoTopK(topk=4, source="qk", keep_special=False)
+    layers = [[Stride(4), qk4], [qk4_b, Dense()]]
+    head = cpu_table.dense_time(layout, 1, 64)
+    ratios = sum(cpu_table.time_ratio(s, layout, 64) for s in (Stride(4), qk4, qk4_b, Dense()))
+    # Both q.k Top-K heads share one per-input index: its build is counted once.
+    assert qk4.index_key == qk4_b.index_key
+    assert cpu_table.forward_time(layers, layout, 64) == pytest.approx(
+        (ratios + cpu_table.build_heads(qk4)) * head)

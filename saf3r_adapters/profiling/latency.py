@@ -135,6 +135,23 @@ class LatencyTable:
         """Per-input build cost of ``spec`` (its DINO index and lists), in dense-head times; 0 for other kinds."""
         return self.entry(spec).build_heads if spec.index_key is not None else 0.0
 
+    def dense_time(self, layout: TokenLayout, num_heads: int, head_dim: int) -> float:
+        """Estimated seconds of dense attention of ``num_heads`` heads on ``layout``: the measured dense layer
+        (``dense_s``) scaled by heads and by dense FLOPs from the table's layout."""
+        table_layout = layout_from_dict(self.layout)
+        return (self.dense_s * num_heads / self.num_heads * Dense().flops(layout, head_dim)
+                / Dense().flops(table_layout, self.head_dim))
+
+    def forward_time(self, layers: Sequence[Sequence[KernelSpec]], layout: TokenLayout, head_dim: int) -> float:
+        """Estimated seconds of one forward's global attention with the per-layer head kernels ``layers`` (a
+        profile's ``layers``) on ``layout``: every head's :meth:`time_ratio` and each distinct per-input index
+        build once, in dense-head times at :meth:`dense_time`'s rate. What :func:`measure_global_attention`
+        measures, as the table predicts it."""
+        heads = sum(self.time_ratio(spec, layout, head_dim) for specs in layers for spec in specs)
+        builds = {spec.index_key: self.build_heads(spec) for specs in layers for spec in specs
+                  if spec.index_key is not None}
+        return (heads + sum(builds.values())) * self.dense_time(layout, 1, head_dim)
+
     # ---- files ----------------------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
         data = asdict(self)
@@ -171,6 +188,11 @@ class LatencyTable:
         lay = self.layout
         return (f"{self.device} ({self.source or 'measured now'}; {lay['num_frames']} frames of "
                 f"{lay['grid'][0]}x{lay['grid'][1]}, {self.num_heads} heads x {self.head_dim}, {self.dtype})")
+
+
+def layout_from_dict(data: dict[str, Any]) -> TokenLayout:
+    """A :class:`TokenLayout` from its record (a table's ``layout``, a profile's ``search.layout``)."""
+    return TokenLayout(**{**data, "grid": tuple(data["grid"])})
 
 
 # ---- measuring ---------------------------------------------------------------------------------------------------

@@ -23,7 +23,7 @@ from saf3r_kernels.kinds import bytes_per_head
 from saf3r_adapters.core.adapter import Adapter
 from saf3r_adapters.profiling.calibration import CalibrationScene
 from saf3r_adapters.core.errors import Saf3rError
-from saf3r_adapters.profiling.latency import LatencyTable
+from saf3r_adapters.profiling.latency import LatencyTable, layout_from_dict  # noqa: F401 (layout_from_dict: API)
 from saf3r_adapters.core.loading import uniform_profile
 from saf3r_adapters.core.patching import PatchHandle
 from saf3r_adapters.core.profile import Profile, provenance
@@ -287,9 +287,7 @@ class HeadSearch:
         builds = {spec.index_key: self.build_costs[c] for c, spec in enumerate(self.candidates)
                   if spec.index_key is not None}
         dense_layers = 1.0 + scored + sum(builds.values()) / heads
-        table_layout = layout_from_dict(self.latency.layout)
-        dense_layer_s = self.latency.dense_s * (Dense().flops(self.layout, self.head_dim)
-                                                / Dense().flops(table_layout, self.latency.head_dim))
+        dense_layer_s = self.latency.dense_time(self.layout, self.num_heads, self.head_dim)
         return {"dense_layers": _round(dense_layers), "dense_layer_s": _round(dense_layer_s),
                 "layer_scene_s": _round(dense_layers * dense_layer_s)}
 
@@ -609,11 +607,6 @@ def _layout_dict(layout: TokenLayout) -> dict[str, Any]:
     data = asdict(layout)
     data["grid"] = list(layout.grid)
     return data
-
-
-def layout_from_dict(data: dict[str, Any]) -> TokenLayout:
-    """Inverse of the ``search.layout`` record."""
-    return TokenLayout(**{**data, "grid": tuple(data["grid"])})
 
 
 # ---- entry points -------------------------------------------------------------------------------------------------
