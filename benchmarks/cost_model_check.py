@@ -113,10 +113,10 @@ def main(argv=None) -> int:
         print("cost_model_check: no model with both a dense and a saf3r run at the same S", file=sys.stderr)
         return 2
     for row in found:
-        print(f"{row['model']} {row['config']} S={row['frames']}: dense measured {row['dense_measured_s']:.2f} s, its kernels by the "
-              f"table {row['dense_kernels_s']:.2f} s ({row['dense_kernels_share']:.0%}); saf3r predicted "
-              f"{row['saf3r_predicted_s']:.2f} s ({row['saf3r_kernels_s']:.2f} s kernels and index + "
-              f"{row['module_rest_s']:.2f} s rest), measured {row['saf3r_measured_s']:.2f} s: "
+        print(f"{row['model']} {row['config']} S={row['frames']}: dense measured {row['dense_measured_s']:.2f} s, "
+              f"its kernels by the table {row['dense_kernels_s']:.2f} s ({row['dense_kernels_share']:.0%}); "
+              f"saf3r predicted {row['saf3r_predicted_s']:.2f} s ({row['saf3r_kernels_s']:.2f} s kernels and index "
+              f"+ {row['module_rest_s']:.2f} s rest), measured {row['saf3r_measured_s']:.2f} s: "
               f"{row['measured_over_predicted']:.2f}x")
     if args.out:
         Path(args.out).write_text(json.dumps({"table": args.table, "rows": found}, indent=1) + "\n")

@@ -147,10 +147,10 @@ class LatencyTable:
         profile's ``layers``) on ``layout``: every head's :meth:`time_ratio` and each distinct per-input index
         build once, in dense-head times at :meth:`dense_time`'s rate. What :func:`measure_global_attention`
         measures, as the table predicts it."""
-        heads = sum(self.time_ratio(spec, layout, head_dim) for specs in layers for spec in specs)
+        head_times = sum(self.time_ratio(spec, layout, head_dim) for specs in layers for spec in specs)
         builds = {spec.index_key: self.build_heads(spec) for specs in layers for spec in specs
                   if spec.index_key is not None}
-        return (heads + sum(builds.values())) * self.dense_time(layout, 1, head_dim)
+        return (head_times + sum(builds.values())) * self.dense_time(layout, 1, head_dim)
 
     # ---- files ----------------------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
@@ -190,8 +190,15 @@ class LatencyTable:
                 f"{lay['grid'][0]}x{lay['grid'][1]}, {self.num_heads} heads x {self.head_dim}, {self.dtype})")
 
 
+def layout_to_dict(layout: TokenLayout) -> dict[str, Any]:
+    """The record of ``layout`` in a table's ``layout`` and a profile's ``search.layout`` (plain JSON/YAML)."""
+    data = asdict(layout)
+    data["grid"] = list(layout.grid)
+    return data
+
+
 def layout_from_dict(data: dict[str, Any]) -> TokenLayout:
-    """A :class:`TokenLayout` from its record (a table's ``layout``, a profile's ``search.layout``)."""
+    """Inverse of :func:`layout_to_dict`."""
     return TokenLayout(**{**data, "grid": tuple(data["grid"])})
 
 
@@ -289,10 +296,8 @@ def measure_latency_table(device: torch.device | str, layout: TokenLayout | None
             print(f"latency {spec.label}: {steady / dense_s:.3g}x dense"
                   + (f", build {build:.3g} dense heads" if build else "") + f" (first call {first:.2f} s)",
                   file=sys.stderr, flush=True)
-    layout_record = asdict(layout)
-    layout_record["grid"] = list(layout.grid)
     return LatencyTable(
-        device=device_name(device), layout=layout_record, num_heads=heads, head_dim=dim,
+        device=device_name(device), layout=layout_to_dict(layout), num_heads=heads, head_dim=dim,
         dtype=str(dtype).removeprefix("torch."), backend=backend, dense_s=dense_s, entries=entries,
         measured={"created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
                   "torch": torch.__version__, "timer": "cuda events" if cuda else "perf_counter",

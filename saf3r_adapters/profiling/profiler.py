@@ -9,7 +9,7 @@ import itertools
 import math
 import sys
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from typing import Any, Callable, Iterable, Sequence
 
 import torch
@@ -23,7 +23,8 @@ from saf3r_kernels.kinds import bytes_per_head
 from saf3r_adapters.core.adapter import Adapter
 from saf3r_adapters.profiling.calibration import CalibrationScene
 from saf3r_adapters.core.errors import Saf3rError
-from saf3r_adapters.profiling.latency import LatencyTable, layout_from_dict  # noqa: F401 (layout_from_dict: API)
+# layout_from_dict is re-exported: callers import it from here.
+from saf3r_adapters.profiling.latency import LatencyTable, layout_from_dict, layout_to_dict  # noqa: F401
 from saf3r_adapters.core.loading import uniform_profile
 from saf3r_adapters.core.patching import PatchHandle
 from saf3r_adapters.core.profile import Profile, provenance
@@ -493,7 +494,7 @@ class HeadSearch:
                                  "index, which inference builds at the owner (the first such head)"},
             "sparsity_target": self.sparsity,
             "sparsity": _round(profile.sparsity(self.layout, self.head_dim)),
-            "layout": _layout_dict(self.layout),
+            "layout": layout_to_dict(self.layout),
             "head_dim": self.head_dim,
             "calibration": calibration,
             "baseline": self.baseline.label,
@@ -601,12 +602,6 @@ def _nullable(x) -> float | None:
 def _round(x) -> float:
     x = float(x)
     return x if not math.isfinite(x) or x == 0 else float(f"{x:.6g}")
-
-
-def _layout_dict(layout: TokenLayout) -> dict[str, Any]:
-    data = asdict(layout)
-    data["grid"] = list(layout.grid)
-    return data
 
 
 # ---- entry points -------------------------------------------------------------------------------------------------
