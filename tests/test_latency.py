@@ -298,3 +298,20 @@ def test_dense_and_forward_time_scale_the_measured_dense_layer(cpu_table):
     assert qk4.index_key == qk4_b.index_key
     assert cpu_table.forward_time(layers, layout, 64) == pytest.approx(
         (ratios + cpu_table.build_heads(qk4)) * head)
+
+
+def test_profile_model_says_its_estimate_once_too(cpu_table, capsys):
+    import torch
+
+    from saf3r_adapters import profile_model
+    from toy_adapter import ToyAdapter
+
+    toy = ToyAdapter().tiny()
+    gen = torch.Generator().manual_seed(7)
+    scenes = [torch.rand(1, 16, 3, 24, 24, generator=gen) for _ in range(2)]
+    prof = profile_model(toy, scenes, sparsity=0.75, adapter=ToyAdapter(), budget="time", latency=cpu_table,
+                         measure_time=False)
+    lines = [line for line in capsys.readouterr().err.splitlines() if "saf3r: estimated from " in line]
+    layers = len(prof.layers)
+    assert len(lines) == 1 and f"for 2 scenes x {layers} layers" in lines[0]
+    assert f"{prof.search['timing']['estimate']['layer_scene_s']:.2f} s a layer and scene" in lines[0]
