@@ -105,6 +105,10 @@ def main(argv=None) -> int:
                 data = json.loads(Path(path).read_text())
             except (OSError, json.JSONDecodeError) as exc:
                 raise Saf3rError(f"{path}: {exc}") from None
+            card, table_card = data.get("meta", {}).get("card"), table.measured.get("card")
+            if card and table_card and card != table_card:  # a table prices the card it was measured on only
+                raise Saf3rError(f"{path}: the run was on {card}, the table {args.table} was measured on "
+                                 f"{table_card}")
             found += [{"file": str(path), **row} for row in rows(data, profile_for, table, layout_for)]
     except Saf3rError as exc:
         print(f"cost_model_check: {exc}", file=sys.stderr)

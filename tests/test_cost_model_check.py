@@ -63,6 +63,13 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path):
     proc = check("--profile", seed("pi3").replace("pi3=", "vggt=", 1), RUNS[0])
     assert proc.returncode == 2
     assert proc.stderr.strip().endswith("is not the profile the run used (its kernel counts differ)")
+    # A run on another card than the table's is refused: the table prices its own card only.
+    h100 = RESULTS / "h100-2026-12-13-e2e" / "e2e_vggt.json"
+    proc = check(h100)
+    assert proc.returncode == 2 and proc.stderr.strip().endswith(
+        "the run was on NVIDIA H100 80GB HBM3, the table "
+        f"{ROOT / 'saf3r_adapters' / 'profiling' / 'latency_tables' / 'latency-nvidia-h200.json'} was measured on "
+        "NVIDIA H200")
     empty = tmp_path / "empty.json"
     empty.write_text(json.dumps({"models": {}}))
     proc = check(empty)
