@@ -123,7 +123,9 @@ def main(argv=None) -> int:
               f"+ {row['module_rest_s']:.2f} s rest), measured {row['saf3r_measured_s']:.2f} s: "
               f"{row['measured_over_predicted']:.2f}x")
     if args.out:
-        Path(args.out).write_text(json.dumps({"table": args.table, "rows": found}, indent=1) + "\n")
+        table_path = Path(args.table).resolve()
+        shown = table_path.relative_to(ROOT) if table_path.is_relative_to(ROOT) else table_path
+        Path(args.out).write_text(json.dumps({"table": str(shown), "rows": found}, indent=1) + "\n")
     return 0
 
 
