@@ -29,7 +29,7 @@ DEFAULT_TABLE = ROOT / "saf3r_adapters" / "profiling" / "latency_tables" / "late
 
 def check_row(table, profile, layout, dense: dict, sparse: dict) -> dict:
     """The prediction for one model at one S from its dense and saf3r run records (``e2e_bench.py``'s ``runs``)."""
-    heads, dim = profile.num_heads, profile.head_dim or 64
+    heads, dim = profile.num_heads, profile.resolved_head_dim()
     dense_kernels = len(profile.layers) * table.dense_time(layout, heads, dim)
     rest = dense["global_attention_s"] - dense_kernels
     kernels = table.forward_time(profile.layers, layout, dim)

@@ -97,9 +97,14 @@ class Profile:
     def uses(self, spec_type: type) -> bool:
         return any(isinstance(spec, spec_type) for heads in self.layers for spec in heads)
 
+    def resolved_head_dim(self, head_dim: int | None = None) -> int:
+        """``head_dim`` if given, else the recorded one, else 64 (every supported model's; the original SAF3R
+        profiles record none): the head dimension FLOPs and times of this profile are computed at."""
+        return head_dim or self.head_dim or 64
+
     def sparsity(self, layout: TokenLayout, head_dim: int | None = None) -> float:
         """Share of dense global-attention FLOPs the profile skips on ``layout``."""
-        d = head_dim or self.head_dim or 64
+        d = self.resolved_head_dim(head_dim)
         dense = Dense().flops(layout, d) * self.num_layers * self.num_heads
         kept = sum(spec.flops(layout, d) for heads in self.layers for spec in heads)
         return 1.0 - kept / dense

@@ -100,7 +100,7 @@ def _table(rows: list[list[str]], header: list[str], first: str = "layer") -> st
 
 def report(profile, layout, layout_source: str) -> str:
     """The text ``saf3r inspect`` prints."""
-    head_dim = profile.head_dim or 64
+    head_dim = profile.resolved_head_dim()
     lines = [
         f"profile: {profile.model} (adapter {profile.adapter}), {profile.num_layers} global layers x "
         f"{profile.num_heads} heads" + (f", head_dim {profile.head_dim}" if profile.head_dim else ""),
