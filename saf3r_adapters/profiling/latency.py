@@ -15,7 +15,7 @@ import sys
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, Iterable, Sequence
 
 import torch
 
@@ -142,15 +142,23 @@ class LatencyTable:
         return (self.dense_s * num_heads / self.num_heads * Dense().flops(layout, head_dim)
                 / Dense().flops(table_layout, self.head_dim))
 
+    def index_builds(self, specs: Iterable[KernelSpec]) -> float:
+        """Per-input builds of ``specs``, in dense-head times: each distinct index (``index_key``) once, as a
+        forward builds it once and shares it with every later head that uses it."""
+        builds: dict[tuple, float] = {}
+        for spec in specs:
+            if spec.index_key is not None:
+                builds.setdefault(spec.index_key, self.build_heads(spec))
+        return sum(builds.values())
+
     def forward_time(self, layers: Sequence[Sequence[KernelSpec]], layout: TokenLayout, head_dim: int) -> float:
         """Estimated seconds of one forward's global attention with the per-layer head kernels ``layers`` (a
         profile's ``layers``) on ``layout``: every head's :meth:`time_ratio` and each distinct per-input index
         build once, in dense-head times at :meth:`dense_time`'s rate. What :func:`measure_global_attention`
         measures, as the table predicts it."""
-        head_times = sum(self.time_ratio(spec, layout, head_dim) for specs in layers for spec in specs)
-        builds = {spec.index_key: self.build_heads(spec) for specs in layers for spec in specs
-                  if spec.index_key is not None}
-        return (head_times + sum(builds.values())) * self.dense_time(layout, 1, head_dim)
+        heads = [spec for specs in layers for spec in specs]
+        head_times = sum(self.time_ratio(spec, layout, head_dim) for spec in heads)
+        return (head_times + self.index_builds(heads)) * self.dense_time(layout, 1, head_dim)
 
     # ---- files ----------------------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:

@@ -285,9 +285,7 @@ class HeadSearch:
         scored = sum(self.time_costs[c] * sum(len(range(self.num_heads)[self.available(layer, c)])
                                               for layer in range(self.num_layers)) / heads
                      for c in range(len(self.candidates)))
-        builds = {spec.index_key: self.build_costs[c] for c, spec in enumerate(self.candidates)
-                  if spec.index_key is not None}
-        dense_layers = 1.0 + scored + sum(builds.values()) / heads
+        dense_layers = 1.0 + scored + self.latency.index_builds(self.candidates) / heads
         dense_layer_s = self.latency.dense_time(self.layout, self.num_heads, self.head_dim)
         return {"dense_layers": _round(dense_layers), "dense_layer_s": _round(dense_layer_s),
                 "layer_scene_s": _round(dense_layers * dense_layer_s)}
@@ -577,13 +575,11 @@ class Selection:
         return sum(search.flop_costs[c] for c in self.chosen())
 
     def build_time(self, search: HeadSearch) -> float:
-        """Per-input index builds (once per DINO index group the choice uses), dense-head times."""
-        builds = {}
-        for c in self.chosen():
-            group = search.candidates[c].index_key
-            if group is not None:
-                builds.setdefault(group, search.build_costs[c])
-        return sum(builds.values())
+        """Per-input index builds (once per DINO index group the choice uses), dense-head times (0 without a
+        table)."""
+        if search.latency is None:
+            return 0.0
+        return search.latency.index_builds(search.candidates[c] for c in self.chosen())
 
     def total_time(self, search: HeadSearch) -> float:
         """Estimated time of all heads, index builds included, in dense-head times (0 without a table)."""
