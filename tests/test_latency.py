@@ -301,15 +301,12 @@ def test_dense_and_forward_time_scale_the_measured_dense_layer(cpu_table):
 
 
 def test_profile_model_says_its_estimate_once_too(cpu_table, capsys):
-    import torch
-
     from saf3r_adapters import profile_model
+    from test_profiler import toy_scenes
     from toy_adapter import ToyAdapter
 
     toy = ToyAdapter().tiny()
-    gen = torch.Generator().manual_seed(7)
-    scenes = [torch.rand(1, 16, 3, 24, 24, generator=gen) for _ in range(2)]
-    prof = profile_model(toy, scenes, sparsity=0.75, adapter=ToyAdapter(), budget="time", latency=cpu_table,
+    prof = profile_model(toy, toy_scenes(), sparsity=0.75, adapter=ToyAdapter(), budget="time", latency=cpu_table,
                          measure_time=False)
     lines = [line for line in capsys.readouterr().err.splitlines() if "saf3r: estimated from " in line]
     layers = len(prof.layers)
