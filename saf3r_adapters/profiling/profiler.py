@@ -629,8 +629,9 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
                         backend=backend, chunk_bytes=chunk_bytes, time_candidates=time_candidates, budget=budget,
                         latency=latency, qk_index_owner=qk_index_owner)
     dense_plan = LayerPlan([Dense()] * num_heads)
-    clock = _Clock(search)
-    bar = _progress(len(scenes) * num_layers if hasattr(scenes, "__len__") else None, progress)
+    num_scenes = len(scenes) if hasattr(scenes, "__len__") else None
+    clock = _Clock(search, num_scenes)
+    bar = _progress(num_scenes * num_layers if num_scenes is not None else None, progress)
     try:
         for i, (layout, dino_features, layers) in enumerate(scenes):
             bar.set_description(f"profiling scene {i}")
@@ -639,7 +640,7 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
                 search.score(layer, q, k, v, search.timed_dense(lambda: run_layer(dense_plan, q, k, v, ctx, backend),
                                                                 q), ctx)
                 bar.update(1)
-                if line := clock.estimate_note(len(scenes) if hasattr(scenes, "__len__") else None):
+                if line := clock.estimate_note():
                     bar.note(line)
             bar.note(clock.scene_done(f"scene {i}"))
     finally:
@@ -701,9 +702,9 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
     search = HeadSearch(len(sites), num_heads, head_dim, sparsity, candidates, dino_sources, layout,
                         backend, chunk_bytes, time_candidates, budget, latency, qk_index_owner)
     dense = uniform_profile(model, "dense", adapter=adapter)
-    clock = _Clock(search)
-    total = len(calibration) * len(sites) if hasattr(calibration, "__len__") else None
-    bar = _progress(total, progress)
+    num_scenes = len(calibration) if hasattr(calibration, "__len__") else None
+    clock = _Clock(search, num_scenes)
+    bar = _progress(num_scenes * len(sites) if num_scenes is not None else None, progress)
 
     def attend_factory(site, plan, context):
         def attend(q, k, v):
@@ -711,7 +712,7 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
             out = search.timed_dense(lambda: run_layer(plan, q, k, v, ctx, backend), q)  # bitwise upstream's SDPA
             search.score(site.layer, q, k, v, out, ctx)
             bar.update(1)
-            if line := clock.estimate_note(len(calibration) if hasattr(calibration, "__len__") else None):
+            if line := clock.estimate_note():
                 bar.note(line)
             return out
         return attend
@@ -769,8 +770,9 @@ class _Clock:
     """Wall time per scene and in all, and the CUDA peak memory, for the search record's ``timing``; per scene also
     a line for stderr that splits the scene's time (so that a run stopped before the end still says where it went)."""
 
-    def __init__(self, search: HeadSearch):
+    def __init__(self, search: HeadSearch, num_scenes: int | None):
         self.search = search
+        self.num_scenes = num_scenes  # None: not known ahead (an iterator of scenes)
         self.start = self.last = time.perf_counter()
         self.scene_s: list[float] = []
         self.scene_scoring_s: list[float] = []
@@ -780,7 +782,7 @@ class _Clock:
         if torch.cuda.is_available():
             torch.cuda.reset_peak_memory_stats()
 
-    def estimate_note(self, scenes: int | None) -> str | None:
+    def estimate_note(self) -> str | None:
         """Once, as soon as the calibration layout is known: the table's estimate of the search's attention work
         (:meth:`HeadSearch.scoring_estimate`) as a line for stderr; None before, after, or without a table."""
         if self._estimated or self.search.layout is None:
@@ -789,7 +791,7 @@ class _Clock:
         estimate = self.search.scoring_estimate()
         if estimate is None:
             return None
-        layers = self.search.num_layers
+        layers, scenes = self.search.num_layers, self.num_scenes
         total = (f"; about {estimate['layer_scene_s'] * scenes * layers / 60:.1f} min for {scenes} scenes x "
                  f"{layers} layers" if scenes else "")
         return (f"saf3r: estimated from {self.search.latency.describe()}: {estimate['layer_scene_s']:.2f} s a layer "
