@@ -1,0 +1,217 @@
+"""Compile every Triton launch of saf3r's GPU paths for a Hopper target (sm_90: H100, H200) on a machine without a GPU.
+
+The launches are made on CPU tensors of VGGT's layout at 518×392 (28 × 37 patches, 5 special tokens a frame, 16
+heads of 64, bf16), at each frame count given, through the functions the GPU path calls (``fast.dino_local_index``,
+``fast.dino_topk`` in token mode under each schedule and in block mode, ``triton_qk.norm_rope``), with Triton's
+launch replaced by a recorder. Triton's own binder gives each launch its specialization (argument types,
+divisibility by 16, constexprs): what its kernel cache is keyed on. Per distinct specialization the script writes the
+frame counts that made it, the time Triton's compiler and ptxas take here (this machine's CPU, not the device's) and
+the shared memory the kernel needs against the card's limit. One specialization per launch at every frame count
+means that a new S compiles nothing (issue 9 item 2). Usage::
+
+    python benchmarks/kernel_compile.py --out compile.json --frames 2 3 16 17
+
+Exits 1 if a launch's specialization depends on S, or a kernel does not compile or does not fit the card.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+import time
+from contextlib import contextmanager
+from pathlib import Path
+
+if os.environ.get("TRITON_INTERPRET") == "1":  # the interpreter has no compiler, and triton.jit reads it at import
+    print("kernel_compile.py: unset TRITON_INTERPRET (this compiles for the GPU; nothing runs)", file=sys.stderr)
+    sys.exit(2)
+
+import torch  # noqa: E402
+import triton  # noqa: E402
+import triton.runtime.jit as triton_jit  # noqa: E402
+from triton.backends.compiler import GPUTarget  # noqa: E402
+from triton.compiler import ASTSource, make_backend  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from saf3r_kernels import DinoTopK, KernelContext, TokenLayout, fast, triton_qk  # noqa: E402
+
+HOPPER = GPUTarget("cuda", 90, 32)
+SHARED_MEMORY_LIMIT = 232_448
+"""Bytes of shared memory one block may use on an H100 or H200 (227 KiB, with the opt-in the launcher makes)."""
+GRID, SPECIAL, HEADS, HEAD_DIM, DINO_DIM = (28, 37), 5, 16, 64, 1024
+
+DINO_SPECS = {
+    "token_qk_k4": DinoTopK(topk=4, source="qk"),  # what the original profiles run
+    "token_dino_k4": DinoTopK(topk=4, source="dino"),
+    "token_dino_k16": DinoTopK(topk=16, source="dino"),  # the largest K the fused index kernel takes
+    "token_qk_k4_no_special": DinoTopK(topk=4, source="qk", keep_special=False),
+    "block16": DinoTopK(topk=4, source="qk", mode="block", block=16),  # union schedule
+    "block64": DinoTopK(topk=4, source="qk", mode="block", block=64),  # union schedule
+    "block32": DinoTopK(topk=4, source="qk", mode="block", block=32),  # union lists (tile_attention)
+}
+
+
+@contextmanager
+def recorded_launches(backend):
+    """Replace Triton's launch by a recorder: ``(kernel, its launch options, bound args, specialization, options)``
+    per launch, from Triton's own binder for ``backend``; nothing is compiled or run."""
+    launches, run = [], triton_jit.JITFunction.run
+
+    def record(self, *args, grid, warmup, **kwargs):
+        binder = triton_jit.create_function_from_signature(self.signature, self.params, backend)
+        launches.append((self, kwargs, *binder(*args, **kwargs)))
+
+    triton_jit.JITFunction.run = record
+    try:
+        yield launches
+    finally:
+        triton_jit.JITFunction.run = run
+
+
+def qkv(layout: TokenLayout, seed: int = 0):
+    """q and k as the q/k preparation returns them (contiguous ``[B, H, N, D]``), v a view of the fused ``qkv``
+    projection's output (``[B, N, 3, H, D]`` permuted), as upstream's attention hands them on."""
+    gen = torch.Generator().manual_seed(seed)
+    n = layout.num_tokens
+    fused = torch.randn(1, n, 3, HEADS, HEAD_DIM, generator=gen).to(torch.bfloat16).permute(2, 0, 3, 1, 4)
+    return fused[0].contiguous(), fused[1].contiguous(), fused[2]
+
+
+def launch_dino(spec: DinoTopK, layout: TokenLayout, schedule: str) -> None:
+    q, k, v = qkv(layout)
+    features = torch.randn(1, layout.num_frames, layout.num_patches, DINO_DIM).to(torch.bfloat16)
+    ctx = KernelContext(layout, dino_features=features)
+    index = fast.dino_local_index(spec, q, k, ctx)
+    # The recorder runs no kernel, so the index is garbage: block mode's union lists (built in PyTorch) need ids.
+    index.random_(0, layout.num_patches)
+    os.environ["SAF3R_DINO_SCHEDULE"] = schedule
+    fast.dino_topk(spec, q, k, v, ctx)
+
+
+def launch_qk_prep(layout: TokenLayout, tables: torch.dtype | None) -> None:
+    """``norm_rope`` as :func:`kit.attention.fused_qk_prep` calls it: LayerNorm with weight and bias, upstream's
+    RoPE tables in ``tables`` (fp32 under CUDA's autocast; π³'s in bf16), or no RoPE (None)."""
+    q, _, _ = qkv(layout)
+    norm = (torch.ones(HEAD_DIM), torch.zeros(HEAD_DIM), 1e-6)
+    rope = None
+    if tables is not None:
+        side = max(GRID) + 1
+        cos, sin = torch.randn(side, HEAD_DIM // 2).to(tables), torch.randn(side, HEAD_DIM // 2).to(tables)
+        rope = (cos, sin, torch.randint(0, side, (1, layout.num_tokens, 2)))
+    triton_qk.norm_rope(q, torch.bfloat16, norm, rope)
+
+
+def launches_at(num_frames: int):
+    """``(label, what makes the launches)`` of every GPU path at ``num_frames``."""
+    layout = TokenLayout(num_frames=num_frames, grid=GRID, special_before=SPECIAL)
+    for name, spec in DINO_SPECS.items():
+        schedules = fast.TOKEN_SCHEDULES if spec.mode == "token" else fast.TOKEN_SCHEDULES[:1]
+        for schedule in schedules:
+            label = f"dino/{name}" + (f"/{schedule}" if spec.mode == "token" else "")
+            yield label, lambda spec=spec, schedule=schedule: launch_dino(spec, layout, schedule)
+    for label, tables in (("qk_prep/fp32_tables", torch.float32), ("qk_prep/bf16_tables", torch.bfloat16),
+                          ("qk_prep/no_rope", None)):
+        yield label, lambda tables=tables: launch_qk_prep(layout, tables)
+
+
+def specializations(frames: list[int], backend) -> dict:
+    """``{(kernel, specialization, options): {"labels", "frames", "launch"}}`` over every path and frame count."""
+    found: dict = {}
+    schedule = os.environ.get("SAF3R_DINO_SCHEDULE")
+    try:
+        for s in frames:
+            for label, make in launches_at(s):
+                with recorded_launches(backend) as launches:
+                    make()
+                for fn, kwargs, bound, spec, options in launches:
+                    key = (fn.__name__, str(spec), str(options))
+                    entry = found.setdefault(key, {"labels": set(), "frames": set(), "launch": (fn, kwargs, bound,
+                                                                                                spec, options)})
+                    entry["labels"].add(label)
+                    entry["frames"].add(s)
+    finally:
+        if schedule is None:
+            os.environ.pop("SAF3R_DINO_SCHEDULE", None)
+        else:
+            os.environ["SAF3R_DINO_SCHEDULE"] = schedule
+    return found
+
+
+def frame_dependent(rows: list[dict]) -> list[str]:
+    """One line per path whose kernel was specialized more than one way over the frame counts (``rows``: one per
+    specialization, with its ``kernel``, ``paths`` and ``frames``)."""
+    lines = []
+    for label in sorted({label for row in rows for label in row["paths"]}):
+        for kernel in sorted({row["kernel"] for row in rows if label in row["paths"]}):
+            ways = [row["frames"] for row in rows if label in row["paths"] and row["kernel"] == kernel]
+            if len(ways) > 1:
+                lines.append(f"{label}: {kernel} specialized {len(ways)} ways, at frames "
+                             f"{' / '.join(map(str, ways))}: a new S compiles again")
+    return lines
+
+
+def compile_for(launch, backend, target=HOPPER):
+    """Compile one recorded launch for ``target`` as Triton's launcher would: ``(seconds, compiled kernel)``."""
+    fn, kwargs, bound, spec, options = launch
+    options, signature, constexprs, attrs = fn._pack_args(backend, kwargs, bound, spec, options)
+    start = time.perf_counter()
+    kernel = triton.compile(ASTSource(fn, signature, constexprs, attrs), target=target, options=options.__dict__)
+    return time.perf_counter() - start, kernel
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", type=Path, required=True, help="JSON file to write")
+    parser.add_argument("--frames", type=int, nargs="+", default=[2, 3, 16, 17],
+                        help="frame counts to make the launches at (≥ 2: Triton specializes an argument of 1)")
+    args = parser.parse_args(argv)
+    if min(args.frames) < 2:
+        print("kernel_compile.py: --frames must all be ≥ 2", file=sys.stderr)
+        return 2
+    # A first-ever compile unless a cache is named (Triton reads both when it compiles): its on-disk cache would
+    # make every time a cache hit. Fusion on is the default of the device's Triton 3.6 (3.9 warns when unset).
+    os.environ.setdefault("TRITON_CACHE_DIR", tempfile.mkdtemp(prefix="saf3r_kernel_compile_"))
+    os.environ.setdefault("TRITON_DEFAULT_FP_FUSION", "1")
+    backend = make_backend(HOPPER)
+    found = specializations(sorted(set(args.frames)), backend)
+    rows, failures = [], []
+    labels = sorted({label for entry in found.values() for label in entry["labels"]})
+    for (name, spec, options), entry in sorted(found.items(), key=lambda item: sorted(item[1]["labels"])):
+        row = {"kernel": name, "paths": sorted(entry["labels"]), "frames": sorted(entry["frames"]),
+               "specialization": spec, "options": options}
+        try:
+            seconds, kernel = compile_for(entry["launch"], backend)
+            row.update(compile_s=round(seconds, 3), shared_bytes=kernel.metadata.shared,
+                       num_warps=kernel.metadata.num_warps, num_stages=kernel.metadata.num_stages)
+            if kernel.metadata.shared > SHARED_MEMORY_LIMIT:
+                failures.append(f"{name} ({', '.join(row['paths'])}): {kernel.metadata.shared} B of shared memory, "
+                                f"over the card's {SHARED_MEMORY_LIMIT}")
+        except Exception as error:  # a compile error is a result here, written and counted
+            row["error"] = f"{type(error).__name__}: {str(error).splitlines()[0] if str(error) else ''}"
+            failures.append(f"{name} ({', '.join(row['paths'])}): does not compile: {row['error']}")
+        rows.append(row)
+        print(f"{name}: {row.get('compile_s', '-')} s, {row.get('shared_bytes', '-')} B shared; frames "
+              f"{row['frames']}; {', '.join(row['paths'])}", file=sys.stderr)
+    failures += frame_dependent(rows)
+    result = {"target": f"{HOPPER.backend} sm_{HOPPER.arch}", "triton": triton.__version__,
+              "torch": torch.__version__, "frames": sorted(set(args.frames)), "layout": {
+                  "grid": GRID, "special_before": SPECIAL, "heads": HEADS, "head_dim": HEAD_DIM,
+                  "dino_dim": DINO_DIM, "dtype": "bfloat16"},
+              "shared_memory_limit": SHARED_MEMORY_LIMIT, "paths": labels,
+              "compile_s_total": round(sum(row.get("compile_s", 0.0) for row in rows), 3),
+              "kernels": rows, "failures": failures}
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(result, indent=1) + "\n")
+    print(f"kernel_compile: {len(rows)} specializations for {len(labels)} paths, "
+          f"{result['compile_s_total']} s compiling; {len(failures)} failures", file=sys.stderr)
+    for failure in failures:
+        print(f"  {failure}", file=sys.stderr)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,82 @@
+"""Every Triton launch of the GPU paths compiles for sm_90 (H100/H200) and fits its shared memory, and none is
+specialized by the frame count (``benchmarks/kernel_compile.py``, run in a child: it replaces Triton's launch, and
+Triton must not be in interpreter mode). Compiling needs no GPU: Triton's compiler and its bundled ptxas."""
+from __future__ import annotations
+
+import importlib.util
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SCRIPT = ROOT / "benchmarks" / "kernel_compile.py"
+
+pytestmark = pytest.mark.skipif(importlib.util.find_spec("triton") is None, reason="Triton is not installed")
+
+
+def _run(*args: str, **env: str) -> subprocess.CompletedProcess:
+    """The script in a child, outside interpreter mode unless ``env`` sets it."""
+    base = {key: value for key, value in os.environ.items() if key != "TRITON_INTERPRET"}
+    return subprocess.run([sys.executable, str(SCRIPT), *args], env={**base, **env}, capture_output=True, text=True,
+                          timeout=900)
+
+
+def _load_script():
+    spec = importlib.util.spec_from_file_location("kernel_compile", SCRIPT)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_every_launch_compiles_for_hopper_once_for_every_frame_count(tmp_path):
+    # 2 and 3: S·P (2072, 3108) and S·N odd multiples of 4 or not; 4: S·P a multiple of 16; 16: every count is.
+    proc = _run("--out", str(tmp_path / "compile.json"), "--frames", "2", "3", "4", "16",
+                TRITON_CACHE_DIR=str(tmp_path / "triton"))
+    result = json.loads((tmp_path / "compile.json").read_text())
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert result["failures"] == []
+    paths = set(result["paths"])
+    module = _load_script()
+    assert {f"dino/{name}" for name in module.DINO_SPECS if name.startswith("block")} <= paths
+    assert {f"dino/token_qk_k4/{schedule}" for schedule in ("block_diagonal", "shared_keys", "shared_keys_64")} <= paths
+    assert {"qk_prep/fp32_tables", "qk_prep/bf16_tables", "qk_prep/no_rope"} <= paths
+    kernels = {row["kernel"] for row in result["kernels"]}
+    assert kernels == {"_per_frame_topk_kernel", "_query_attention_kernel", "_tile_attention_kernel",
+                       "_norm_rope_kernel"}
+    for row in result["kernels"]:
+        assert row["frames"] == [2, 3, 4, 16], row
+        assert 0 <= row["shared_bytes"] <= result["shared_memory_limit"], row
+        assert row["compile_s"] > 0
+
+
+def test_a_kernel_specialized_by_the_frame_count_is_named():
+    module = _load_script()
+    rows = [
+        {"kernel": "_per_frame_topk_kernel", "paths": ["dino/a", "dino/b"], "frames": [2]},
+        {"kernel": "_per_frame_topk_kernel", "paths": ["dino/a", "dino/b"], "frames": [4]},
+        {"kernel": "_query_attention_kernel", "paths": ["dino/a"], "frames": [2, 4]},
+        {"kernel": "_query_attention_kernel", "paths": ["dino/b"], "frames": [2, 4]},  # another path's variant
+    ]
+    assert module.frame_dependent(rows) == [
+        "dino/a: _per_frame_topk_kernel specialized 2 ways, at frames [2] / [4]: a new S compiles again",
+        "dino/b: _per_frame_topk_kernel specialized 2 ways, at frames [2] / [4]: a new S compiles again",
+    ]
+    assert module.frame_dependent(rows[2:]) == []
+
+
+def test_frame_counts_below_two_are_refused(tmp_path):
+    proc = _run("--out", str(tmp_path / "c.json"), "--frames", "1", "3")
+    assert proc.returncode == 2
+    assert proc.stderr.strip().splitlines()[-1] == "kernel_compile.py: --frames must all be ≥ 2"
+    assert not (tmp_path / "c.json").exists()
+
+
+def test_interpreter_mode_is_refused(tmp_path):
+    proc = _run("--out", str(tmp_path / "c.json"), TRITON_INTERPRET="1")
+    assert proc.returncode == 2
+    assert proc.stderr.strip().splitlines()[-1].startswith("kernel_compile.py: unset TRITON_INTERPRET")
+    assert not (tmp_path / "c.json").exists()
