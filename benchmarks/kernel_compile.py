@@ -5,9 +5,10 @@ heads of 64, bf16), at each frame count given, through the functions the GPU pat
 ``fast.dino_topk`` in token mode under each schedule and in block mode, ``triton_qk.norm_rope``), with Triton's
 launch replaced by a recorder. Triton's own binder gives each launch its specialization (argument types,
 divisibility by 16, constexprs): what its kernel cache is keyed on. Per distinct specialization the script writes the
-frame counts that made it, the time Triton's compiler and ptxas take here (this machine's CPU, not the device's) and
-the shared memory the kernel needs against the card's limit. One specialization per launch at every frame count
-means that a new S compiles nothing (issue 9 item 2). Usage::
+frame counts that made it, the time Triton's compiler and ptxas take here (this machine's CPU, not the device's),
+the shared memory the kernel needs against the card's limit, its registers and stack (spills) per thread, and the
+blocks an SM holds at once by those. One specialization per launch at every frame count means that a new S
+compiles nothing (issue 9 item 2). Usage::
 
     python benchmarks/kernel_compile.py --out compile.json --frames 2 3 16 17
 
@@ -18,6 +19,8 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
+import subprocess
 import sys
 import tempfile
 import time
@@ -30,6 +33,7 @@ if os.environ.get("TRITON_INTERPRET") == "1":  # the interpreter has no compiler
 
 import torch  # noqa: E402
 import triton  # noqa: E402
+import triton.backends.nvidia as nvidia_backend  # noqa: E402
 import triton.runtime.jit as triton_jit  # noqa: E402
 from triton.backends.compiler import GPUTarget  # noqa: E402
 from triton.compiler import ASTSource, make_backend  # noqa: E402
@@ -42,6 +46,8 @@ from saf3r_kernels import DinoTopK, KernelContext, TokenLayout, fast, triton_qk 
 HOPPER = GPUTarget("cuda", 90, 32)
 SHARED_MEMORY_LIMIT = 232_448
 """Bytes of shared memory one block may use on an H100 or H200 (227 KiB, with the opt-in the launcher makes)."""
+SM_REGISTERS, SM_WARPS, SM_BLOCKS, SM_SHARED, BLOCK_SHARED_RESERVED = 65_536, 64, 32, 233_472, 1_024
+"""What one Hopper SM holds (registers, warps, blocks, shared memory bytes; the driver reserves 1 KiB a block)."""
 GRID, SPECIAL, HEADS, HEAD_DIM, DINO_DIM = (28, 37), 5, 16, 64, 1024
 
 DINO_SPECS = {
@@ -163,6 +169,28 @@ def compile_for(launch, backend, target=HOPPER):
     return time.perf_counter() - start, kernel
 
 
+def resource_usage(cubin: bytes) -> dict:
+    """``{"registers", "stack_bytes"}`` per thread of a compiled kernel, from the cuobjdump bundled with Triton
+    (``stack_bytes`` above 0: registers spilled); empty where it is missing."""
+    tool = Path(nvidia_backend.__file__).parent / "bin" / "cuobjdump"
+    if not tool.is_file():
+        return {}
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "kernel.cubin"
+        path.write_bytes(cubin)
+        report = subprocess.run([str(tool), "-res-usage", str(path)], capture_output=True, text=True).stdout
+    found = re.search(r"REG:(\d+) STACK:(\d+)", report)
+    return {"registers": int(found[1]), "stack_bytes": int(found[2])} if found else {}
+
+
+def blocks_per_sm(registers: int, num_warps: int, shared_bytes: int) -> int:
+    """Blocks of the kernel one Hopper SM holds at once, by registers (allocated 256 a warp at a time), warps,
+    blocks and shared memory: the static occupancy."""
+    per_warp = -(-registers * 32 // 256) * 256
+    return min(SM_REGISTERS // (per_warp * num_warps), SM_WARPS // num_warps, SM_BLOCKS,
+               SM_SHARED // (shared_bytes + BLOCK_SHARED_RESERVED))
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", type=Path, required=True, help="JSON file to write")
@@ -186,7 +214,10 @@ def main(argv=None) -> int:
         try:
             seconds, kernel = compile_for(entry["launch"], backend)
             row.update(compile_s=round(seconds, 3), shared_bytes=kernel.metadata.shared,
-                       num_warps=kernel.metadata.num_warps, num_stages=kernel.metadata.num_stages)
+                       num_warps=kernel.metadata.num_warps, num_stages=kernel.metadata.num_stages,
+                       **resource_usage(kernel.asm["cubin"]))
+            if "registers" in row:
+                row["blocks_per_sm"] = blocks_per_sm(row["registers"], row["num_warps"], row["shared_bytes"])
             if kernel.metadata.shared > SHARED_MEMORY_LIMIT:
                 failures.append(f"{name} ({', '.join(row['paths'])}): {kernel.metadata.shared} B of shared memory, "
                                 f"over the card's {SHARED_MEMORY_LIMIT}")
@@ -194,7 +225,9 @@ def main(argv=None) -> int:
             row["error"] = f"{type(error).__name__}: {str(error).splitlines()[0] if str(error) else ''}"
             failures.append(f"{name} ({', '.join(row['paths'])}): does not compile: {row['error']}")
         rows.append(row)
-        print(f"{name}: {row.get('compile_s', '-')} s, {row.get('shared_bytes', '-')} B shared; frames "
+        print(f"{name}: {row.get('compile_s', '-')} s, {row.get('shared_bytes', '-')} B shared, "
+              f"{row.get('registers', '-')} registers, {row.get('stack_bytes', '-')} B stack, "
+              f"{row.get('blocks_per_sm', '-')} blocks an SM; frames "
               f"{row['frames']}; {', '.join(row['paths'])}", file=sys.stderr)
     failures += frame_dependent(rows)
     result = {"target": f"{HOPPER.backend} sm_{HOPPER.arch}", "triton": triton.__version__,

@@ -51,6 +51,18 @@ def test_every_launch_compiles_for_hopper_once_for_every_frame_count(tmp_path):
         assert row["frames"] == [2, 3, 4, 16], row
         assert 0 <= row["shared_bytes"] <= result["shared_memory_limit"], row
         assert row["compile_s"] > 0
+        assert 0 < row["registers"] <= 255 and row["stack_bytes"] >= 0 and row["blocks_per_sm"] >= 1, row
+    defaults = [row for row in result["kernels"] if "dino/token_qk_k4/block_diagonal" in row["paths"]]
+    assert [row["stack_bytes"] for row in defaults] == [0, 0]  # what an original profile runs spills nothing
+
+
+def test_blocks_per_sm_by_registers_warps_and_shared_memory():
+    module = _load_script()
+    assert module.blocks_per_sm(120, 4, 38912) == 4  # 120 registers: 15 × 256 a warp, 61,440 of 65,536
+    assert module.blocks_per_sm(255, 4, 0) == 2
+    assert module.blocks_per_sm(32, 4, 0) == 16  # warps: 64 an SM
+    assert module.blocks_per_sm(32, 1, 0) == 32  # blocks: 32 an SM
+    assert module.blocks_per_sm(32, 4, 100_000) == 2  # shared memory: 2 × (100,000 + 1,024) of 233,472
 
 
 def test_a_kernel_specialized_by_the_frame_count_is_named():
