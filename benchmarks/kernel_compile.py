@@ -147,17 +147,11 @@ def specializations(frames: list[int], backend) -> dict:
     return found
 
 
-def frame_dependent(rows: list[dict]) -> list[str]:
-    """One line per path whose kernel was specialized more than one way over the frame counts (``rows``: one per
-    specialization, with its ``kernel``, ``paths`` and ``frames``)."""
-    lines = []
-    for label in sorted({label for row in rows for label in row["paths"]}):
-        for kernel in sorted({row["kernel"] for row in rows if label in row["paths"]}):
-            ways = [row["frames"] for row in rows if label in row["paths"] and row["kernel"] == kernel]
-            if len(ways) > 1:
-                lines.append(f"{label}: {kernel} specialized {len(ways)} ways, at frames "
-                             f"{' / '.join(map(str, ways))}: a new S compiles again")
-    return lines
+def frame_dependent(rows: list[dict], frames: list[int]) -> list[str]:
+    """One line per specialization made at only some of ``frames`` (``rows``: one per specialization, with its
+    ``kernel``, ``paths`` and ``frames``): a kernel that one of those paths compiles again at a new S."""
+    return [f"{row['kernel']} ({', '.join(row['paths'])}): specialized this way at frames {row['frames']} only, of "
+            f"{frames}: a new S compiles again" for row in rows if row["frames"] != frames]
 
 
 def compile_for(launch, backend, target=HOPPER):
@@ -229,7 +223,7 @@ def main(argv=None) -> int:
               f"{row.get('registers', '-')} registers, {row.get('stack_bytes', '-')} B stack, "
               f"{row.get('blocks_per_sm', '-')} blocks an SM; frames "
               f"{row['frames']}; {', '.join(row['paths'])}", file=sys.stderr)
-    failures += frame_dependent(rows)
+    failures += frame_dependent(rows, sorted(set(args.frames)))
     result = {"target": f"{HOPPER.backend} sm_{HOPPER.arch}", "triton": triton.__version__,
               "torch": torch.__version__, "frames": sorted(set(args.frames)), "layout": {
                   "grid": GRID, "special_before": SPECIAL, "heads": HEADS, "head_dim": HEAD_DIM,

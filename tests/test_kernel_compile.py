@@ -71,13 +71,15 @@ def test_a_kernel_specialized_by_the_frame_count_is_named():
         {"kernel": "_per_frame_topk_kernel", "paths": ["dino/a", "dino/b"], "frames": [2]},
         {"kernel": "_per_frame_topk_kernel", "paths": ["dino/a", "dino/b"], "frames": [4]},
         {"kernel": "_query_attention_kernel", "paths": ["dino/a"], "frames": [2, 4]},
-        {"kernel": "_query_attention_kernel", "paths": ["dino/b"], "frames": [2, 4]},  # another path's variant
+        {"kernel": "_query_attention_kernel", "paths": ["dino/a"], "frames": [2, 4]},  # two launches of one path
     ]
-    assert module.frame_dependent(rows) == [
-        "dino/a: _per_frame_topk_kernel specialized 2 ways, at frames [2] / [4]: a new S compiles again",
-        "dino/b: _per_frame_topk_kernel specialized 2 ways, at frames [2] / [4]: a new S compiles again",
+    assert module.frame_dependent(rows, [2, 4]) == [
+        "_per_frame_topk_kernel (dino/a, dino/b): specialized this way at frames [2] only, of [2, 4]: a new S "
+        "compiles again",
+        "_per_frame_topk_kernel (dino/a, dino/b): specialized this way at frames [4] only, of [2, 4]: a new S "
+        "compiles again",
     ]
-    assert module.frame_dependent(rows[2:]) == []
+    assert module.frame_dependent(rows[2:], [2, 4]) == []
 
 
 def test_frame_counts_below_two_are_refused(tmp_path):
