@@ -33,7 +33,8 @@ def _load_script():
 
 
 def test_every_launch_compiles_for_hopper_once_for_every_frame_count(tmp_path):
-    # 2 and 3: S·P (2072, 3108) and S·N odd multiples of 4 or not; 4: S·P a multiple of 16; 16: every count is.
+    # S·P (P = 1036) is a multiple of 8 at 2 frames, of 4 at 3, of 16 at 4 and 16; the token count S·1041 is odd at
+    # 3 and a multiple of 16 at 16: a count that kept its divisibility hint would specialize two ways.
     proc = _run("--out", str(tmp_path / "compile.json"), "--frames", "2", "3", "4", "16",
                 TRITON_CACHE_DIR=str(tmp_path / "triton"))
     result = json.loads((tmp_path / "compile.json").read_text())
