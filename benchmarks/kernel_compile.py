@@ -1,16 +1,17 @@
-"""Compile every Triton launch of saf3r's GPU paths for a Hopper target (sm_90: H100, H200) on a machine without a GPU.
+"""Compile every Triton launch of saf3r's GPU paths for sm_90 (H100, H200) on a machine without a GPU.
 
 The launches are made on CPU tensors of VGGT's layout at 518×392 (28 × 37 patches, 5 special tokens a frame, 16
-heads of 64, bf16), at each frame count given, through the functions the GPU path calls (``fast.dino_local_index``,
-``fast.dino_topk`` in token mode under each schedule and in block mode, ``triton_qk.norm_rope``), with Triton's
-launch replaced by a recorder. Triton's own binder gives each launch its specialization (argument types,
-divisibility by 16, constexprs): what its kernel cache is keyed on. Per distinct specialization the script writes the
-frame counts that made it, the time Triton's compiler and ptxas take here (this machine's CPU, not the device's),
-the shared memory the kernel needs against the card's limit, its registers and stack (spills) per thread, and the
-blocks an SM holds at once by those. One specialization per launch at every frame count means that a new S
-compiles nothing (issue 9 item 2). Usage::
+heads of 64, bf16; ``--grid``, ``--special-before`` for another), at each frame count given, through the functions
+the GPU path calls (``fast.dino_local_index``, ``fast.dino_topk`` in token mode under each schedule and in block
+mode, ``triton_qk.norm_rope``), with Triton's launch replaced by a recorder. Triton's own binder gives each launch
+its specialization (argument types, divisibility by 16, constexprs): what its kernel cache is keyed on. Per distinct
+specialization the script writes the frame counts that made it, the time Triton's compiler and ptxas take here (this
+machine's CPU, not the device's), the shared memory the kernel needs against the card's limit, its registers and
+stack (spills) per thread, and the blocks an SM holds at once by those. One specialization per launch at every frame
+count means that a new S compiles nothing (issue 9 item 2). Usage::
 
-    python benchmarks/kernel_compile.py --out compile.json --frames 2 3 16 17
+    python benchmarks/kernel_compile.py --out compile.json --frames 2 3 4 16 17
+    python benchmarks/kernel_compile.py --out compile_da3.json --grid 27 36 --special-before 1   # DA3-Giant
 
 Exits 1 if a launch's specialization depends on S, or a kernel does not compile or does not fit the card.
 """
@@ -49,6 +50,7 @@ SHARED_MEMORY_LIMIT = 232_448
 SM_REGISTERS, SM_WARPS, SM_BLOCKS, SM_SHARED, BLOCK_SHARED_RESERVED = 65_536, 64, 32, 233_472, 1_024
 """What one Hopper SM holds (registers, warps, blocks, shared memory bytes; the driver reserves 1 KiB a block)."""
 GRID, SPECIAL, HEADS, HEAD_DIM, DINO_DIM = (28, 37), 5, 16, 64, 1024
+"""VGGT's layout at 518×392 (the default of ``--grid`` and ``--special-before``) and attention shape."""
 
 DINO_SPECS = {
     "token_qk_k4": DinoTopK(topk=4, source="qk"),  # what the original profiles run
@@ -105,15 +107,15 @@ def launch_qk_prep(layout: TokenLayout, tables: torch.dtype | None) -> None:
     norm = (torch.ones(HEAD_DIM), torch.zeros(HEAD_DIM), 1e-6)
     rope = None
     if tables is not None:
-        side = max(GRID) + 1
+        side = max(layout.grid) + 1
         cos, sin = torch.randn(side, HEAD_DIM // 2).to(tables), torch.randn(side, HEAD_DIM // 2).to(tables)
         rope = (cos, sin, torch.randint(0, side, (1, layout.num_tokens, 2)))
     triton_qk.norm_rope(q, torch.bfloat16, norm, rope)
 
 
-def launches_at(num_frames: int):
-    """``(label, what makes the launches)`` of every GPU path at ``num_frames``."""
-    layout = TokenLayout(num_frames=num_frames, grid=GRID, special_before=SPECIAL)
+def launches_at(num_frames: int, grid: tuple[int, int] = GRID, special_before: int = SPECIAL):
+    """``(label, what makes the launches)`` of every GPU path at ``num_frames`` frames of ``grid`` patches."""
+    layout = TokenLayout(num_frames=num_frames, grid=grid, special_before=special_before)
     for name, spec in DINO_SPECS.items():
         schedules = fast.TOKEN_SCHEDULES if spec.mode == "token" else fast.TOKEN_SCHEDULES[:1]
         for schedule in schedules:
@@ -124,13 +126,13 @@ def launches_at(num_frames: int):
         yield label, lambda tables=tables: launch_qk_prep(layout, tables)
 
 
-def specializations(frames: list[int], backend) -> dict:
+def specializations(frames: list[int], backend, grid: tuple[int, int] = GRID, special_before: int = SPECIAL) -> dict:
     """``{(kernel, specialization, options): {"labels", "frames", "launch"}}`` over every path and frame count."""
     found: dict = {}
     schedule = os.environ.get("SAF3R_DINO_SCHEDULE")
     try:
         for s in frames:
-            for label, make in launches_at(s):
+            for label, make in launches_at(s, grid, special_before):
                 with recorded_launches(backend) as launches:
                     make()
                 for fn, kwargs, bound, spec, options in launches:
@@ -190,16 +192,24 @@ def main(argv=None) -> int:
     parser.add_argument("--out", type=Path, required=True, help="JSON file to write")
     parser.add_argument("--frames", type=int, nargs="+", default=[2, 3, 16, 17],
                         help="frame counts to make the launches at (≥ 2: Triton specializes an argument of 1)")
+    parser.add_argument("--grid", type=int, nargs=2, default=list(GRID), metavar=("ROWS", "COLUMNS"),
+                        help="patches a frame (default VGGT's at 518×392; DA3-Giant at 504×378: 27 36)")
+    parser.add_argument("--special-before", type=int, default=SPECIAL,
+                        help="special tokens before a frame's patches (VGGT, π³: 5; DA3: 1)")
     args = parser.parse_args(argv)
     if min(args.frames) < 2:
         print("kernel_compile.py: --frames must all be ≥ 2", file=sys.stderr)
         return 2
+    if min(args.grid) < 1 or args.special_before < 0:
+        print("kernel_compile.py: --grid needs two positive counts and --special-before one ≥ 0", file=sys.stderr)
+        return 2
+    grid = tuple(args.grid)
     # A first-ever compile unless a cache is named (Triton reads both when it compiles): its on-disk cache would
     # make every time a cache hit. Fusion on is the default of the device's Triton 3.6 (3.9 warns when unset).
     os.environ.setdefault("TRITON_CACHE_DIR", tempfile.mkdtemp(prefix="saf3r_kernel_compile_"))
     os.environ.setdefault("TRITON_DEFAULT_FP_FUSION", "1")
     backend = make_backend(HOPPER)
-    found = specializations(sorted(set(args.frames)), backend)
+    found = specializations(sorted(set(args.frames)), backend, grid, args.special_before)
     rows, failures = [], []
     labels = sorted({label for entry in found.values() for label in entry["labels"]})
     for (name, spec, options), entry in sorted(found.items(), key=lambda item: sorted(item[1]["labels"])):
@@ -226,7 +236,7 @@ def main(argv=None) -> int:
     failures += frame_dependent(rows, sorted(set(args.frames)))
     result = {"target": f"{HOPPER.backend} sm_{HOPPER.arch}", "triton": triton.__version__,
               "torch": torch.__version__, "frames": sorted(set(args.frames)), "layout": {
-                  "grid": GRID, "special_before": SPECIAL, "heads": HEADS, "head_dim": HEAD_DIM,
+                  "grid": grid, "special_before": args.special_before, "heads": HEADS, "head_dim": HEAD_DIM,
                   "dino_dim": DINO_DIM, "dtype": "bfloat16"},
               "shared_memory_limit": SHARED_MEMORY_LIMIT, "paths": labels,
               "compile_s_total": round(sum(row.get("compile_s", 0.0) for row in rows), 3),

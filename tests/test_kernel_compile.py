@@ -90,6 +90,14 @@ def test_frame_counts_below_two_are_refused(tmp_path):
     assert not (tmp_path / "c.json").exists()
 
 
+def test_a_bad_grid_is_refused(tmp_path):
+    proc = _run("--out", str(tmp_path / "c.json"), "--grid", "0", "36")
+    assert proc.returncode == 2
+    assert proc.stderr.strip().splitlines()[-1] == ("kernel_compile.py: --grid needs two positive counts and "
+                                                    "--special-before one ≥ 0")
+    assert not (tmp_path / "c.json").exists()
+
+
 def test_interpreter_mode_is_refused(tmp_path):
     proc = _run("--out", str(tmp_path / "c.json"), TRITON_INTERPRET="1")
     assert proc.returncode == 2
