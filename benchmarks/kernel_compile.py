@@ -190,7 +190,7 @@ def blocks_per_sm(registers: int, num_warps: int, shared_bytes: int) -> int:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", type=Path, required=True, help="JSON file to write")
-    parser.add_argument("--frames", type=int, nargs="+", default=[2, 3, 16, 17],
+    parser.add_argument("--frames", type=int, nargs="+", default=[2, 3, 4, 16, 17],
                         help="frame counts to make the launches at (≥ 2: Triton specializes an argument of 1)")
     parser.add_argument("--grid", type=int, nargs=2, default=list(GRID), metavar=("ROWS", "COLUMNS"),
                         help="patches a frame (default VGGT's at 518×392; DA3-Giant at 504×378: 27 36)")
@@ -203,11 +203,21 @@ def main(argv=None) -> int:
     if min(args.grid) < 1 or args.special_before < 0:
         print("kernel_compile.py: --grid needs two positive counts and --special-before one ≥ 0", file=sys.stderr)
         return 2
-    grid = tuple(args.grid)
     # A first-ever compile unless a cache is named (Triton reads both when it compiles): its on-disk cache would
     # make every time a cache hit. Fusion on is the default of the device's Triton 3.6 (3.9 warns when unset).
-    os.environ.setdefault("TRITON_CACHE_DIR", tempfile.mkdtemp(prefix="saf3r_kernel_compile_"))
     os.environ.setdefault("TRITON_DEFAULT_FP_FUSION", "1")
+    if os.environ.get("TRITON_CACHE_DIR"):
+        return check(args, tuple(args.grid))
+    with tempfile.TemporaryDirectory(prefix="saf3r_kernel_compile_") as cache:
+        os.environ["TRITON_CACHE_DIR"] = cache
+        try:
+            return check(args, tuple(args.grid))
+        finally:
+            del os.environ["TRITON_CACHE_DIR"]
+
+
+def check(args: argparse.Namespace, grid: tuple[int, int]) -> int:
+    """:func:`main` once the cache is set: record, compile, write ``args.out``; 1 if anything failed."""
     backend = make_backend(HOPPER)
     found = specializations(sorted(set(args.frames)), backend, grid, args.special_before)
     rows, failures = [], []
