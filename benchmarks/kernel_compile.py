@@ -42,6 +42,7 @@ from triton.compiler import ASTSource, make_backend  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from saf3r_adapters.profiling.latency import CUDA_LAYOUT, CUDA_SHAPE, DINO_FEATURE_DIM  # noqa: E402
 from saf3r_kernels import DinoTopK, KernelContext, TokenLayout, fast, triton_qk  # noqa: E402
 
 HOPPER = GPUTarget("cuda", 90, 32)
@@ -49,8 +50,9 @@ SHARED_MEMORY_LIMIT = 232_448
 """Bytes of shared memory one block may use on an H100 or H200 (227 KiB, with the opt-in the launcher makes)."""
 SM_REGISTERS, SM_WARPS, SM_BLOCKS, SM_SHARED, BLOCK_SHARED_RESERVED = 65_536, 64, 32, 233_472, 1_024
 """What one Hopper SM holds (registers, warps, blocks, shared memory bytes; the driver reserves 1 KiB a block)."""
-GRID, SPECIAL, HEADS, HEAD_DIM, DINO_DIM = (28, 37), 5, 16, 64, 1024
-"""VGGT's layout at 518×392 (the default of ``--grid`` and ``--special-before``) and attention shape."""
+GRID, SPECIAL = CUDA_LAYOUT.grid, CUDA_LAYOUT.special_before
+"""VGGT's layout at 518×392, the latency table's (the default of ``--grid`` and ``--special-before``)."""
+(HEADS, HEAD_DIM), DINO_DIM = CUDA_SHAPE, DINO_FEATURE_DIM
 
 DINO_SPECS = {
     "token_qk_k4": DinoTopK(topk=4, source="qk"),  # what the original profiles run
@@ -96,8 +98,15 @@ def launch_dino(spec: DinoTopK, layout: TokenLayout, schedule: str) -> None:
     index = fast.dino_local_index(spec, q, k, ctx)
     # The recorder runs no kernel, so the index is garbage: block mode's union lists (built in PyTorch) need ids.
     index.random_(0, layout.num_patches)
-    os.environ["SAF3R_DINO_SCHEDULE"] = schedule
-    fast.dino_topk(spec, q, k, v, ctx)
+    before = os.environ.get("SAF3R_DINO_SCHEDULE")
+    os.environ["SAF3R_DINO_SCHEDULE"] = schedule  # what fast.token_schedule reads
+    try:
+        fast.dino_topk(spec, q, k, v, ctx)
+    finally:
+        if before is None:
+            del os.environ["SAF3R_DINO_SCHEDULE"]
+        else:
+            os.environ["SAF3R_DINO_SCHEDULE"] = before
 
 
 def launch_qk_prep(layout: TokenLayout, tables: torch.dtype | None) -> None:
@@ -129,23 +138,16 @@ def launches_at(num_frames: int, grid: tuple[int, int] = GRID, special_before: i
 def specializations(frames: list[int], backend, grid: tuple[int, int] = GRID, special_before: int = SPECIAL) -> dict:
     """``{(kernel, specialization, options): {"labels", "frames", "launch"}}`` over every path and frame count."""
     found: dict = {}
-    schedule = os.environ.get("SAF3R_DINO_SCHEDULE")
-    try:
-        for s in frames:
-            for label, make in launches_at(s, grid, special_before):
-                with recorded_launches(backend) as launches:
-                    make()
-                for fn, kwargs, bound, spec, options in launches:
-                    key = (fn.__name__, str(spec), str(options))
-                    entry = found.setdefault(key, {"labels": set(), "frames": set(), "launch": (fn, kwargs, bound,
-                                                                                                spec, options)})
-                    entry["labels"].add(label)
-                    entry["frames"].add(s)
-    finally:
-        if schedule is None:
-            os.environ.pop("SAF3R_DINO_SCHEDULE", None)
-        else:
-            os.environ["SAF3R_DINO_SCHEDULE"] = schedule
+    for s in frames:
+        for label, make in launches_at(s, grid, special_before):
+            with recorded_launches(backend) as launches:
+                make()
+            for fn, kwargs, bound, spec, options in launches:
+                key = (fn.__name__, str(spec), str(options))
+                entry = found.setdefault(key, {"labels": set(), "frames": set(),
+                                               "launch": (fn, kwargs, bound, spec, options)})
+                entry["labels"].add(label)
+                entry["frames"].add(s)
     return found
 
 
@@ -207,19 +209,21 @@ def main(argv=None) -> int:
     # make every time a cache hit. Fusion on is the default of the device's Triton 3.6 (3.9 warns when unset).
     os.environ.setdefault("TRITON_DEFAULT_FP_FUSION", "1")
     if os.environ.get("TRITON_CACHE_DIR"):
-        return check(args, tuple(args.grid))
+        return check(args)
     with tempfile.TemporaryDirectory(prefix="saf3r_kernel_compile_") as cache:
         os.environ["TRITON_CACHE_DIR"] = cache
         try:
-            return check(args, tuple(args.grid))
+            return check(args)
         finally:
             del os.environ["TRITON_CACHE_DIR"]
 
 
-def check(args: argparse.Namespace, grid: tuple[int, int]) -> int:
+def check(args: argparse.Namespace) -> int:
     """:func:`main` once the cache is set: record, compile, write ``args.out``; 1 if anything failed."""
     backend = make_backend(HOPPER)
-    found = specializations(sorted(set(args.frames)), backend, grid, args.special_before)
+    grid = tuple(args.grid)
+    frames = sorted(set(args.frames))
+    found = specializations(frames, backend, grid, args.special_before)
     rows, failures = [], []
     labels = sorted({label for entry in found.values() for label in entry["labels"]})
     for (name, spec, options), entry in sorted(found.items(), key=lambda item: sorted(item[1]["labels"])):
@@ -243,9 +247,9 @@ def check(args: argparse.Namespace, grid: tuple[int, int]) -> int:
               f"{row.get('registers', '-')} registers, {row.get('stack_bytes', '-')} B stack, "
               f"{row.get('blocks_per_sm', '-')} blocks an SM; frames "
               f"{row['frames']}; {', '.join(row['paths'])}", file=sys.stderr)
-    failures += frame_dependent(rows, sorted(set(args.frames)))
+    failures += frame_dependent(rows, frames)
     result = {"target": f"{HOPPER.backend} sm_{HOPPER.arch}", "triton": triton.__version__,
-              "torch": torch.__version__, "frames": sorted(set(args.frames)), "layout": {
+              "torch": torch.__version__, "frames": frames, "layout": {
                   "grid": grid, "special_before": args.special_before, "heads": HEADS, "head_dim": HEAD_DIM,
                   "dino_dim": DINO_DIM, "dtype": "bfloat16"},
               "shared_memory_limit": SHARED_MEMORY_LIMIT, "paths": labels,

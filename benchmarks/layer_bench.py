@@ -40,7 +40,9 @@ from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, Kernel
 from saf3r_kernels import oracle as kind_oracle
 from saf3r_kernels.kinds import lookup
 
-HEADS, HEAD_DIM, GRID, SPECIAL = 16, 64, (28, 37), 5
+from saf3r_adapters.profiling.latency import CUDA_LAYOUT, CUDA_SHAPE
+
+(HEADS, HEAD_DIM), GRID, SPECIAL = CUDA_SHAPE, CUDA_LAYOUT.grid, CUDA_LAYOUT.special_before  # VGGT's, the table's
 DEVICE, DTYPE = "cuda", torch.bfloat16
 """``--device cpu --dtype float16`` under TRITON_INTERPRET=1 is a slow smoke test of this script, not a benchmark
 (the interpreter's bf16 ``tl.dot`` is wrong)."""
