@@ -629,9 +629,8 @@ def profile_qkv(scenes: Iterable[tuple[TokenLayout, torch.Tensor | None, Iterabl
                         backend=backend, chunk_bytes=chunk_bytes, time_candidates=time_candidates, budget=budget,
                         latency=latency, qk_index_owner=qk_index_owner)
     dense_plan = LayerPlan([Dense()] * num_heads)
-    num_scenes = len(scenes) if hasattr(scenes, "__len__") else None
-    clock = _Clock(search, num_scenes)
-    bar = _progress(num_scenes * num_layers if num_scenes is not None else None, progress)
+    clock = _Clock(search, scenes)
+    bar = _progress(clock.steps(num_layers), progress)
     try:
         for i, (layout, dino_features, layers) in enumerate(scenes):
             bar.set_description(f"profiling scene {i}")
@@ -702,9 +701,8 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
     search = HeadSearch(len(sites), num_heads, head_dim, sparsity, candidates, dino_sources, layout,
                         backend, chunk_bytes, time_candidates, budget, latency, qk_index_owner)
     dense = uniform_profile(model, "dense", adapter=adapter)
-    num_scenes = len(calibration) if hasattr(calibration, "__len__") else None
-    clock = _Clock(search, num_scenes)
-    bar = _progress(num_scenes * len(sites) if num_scenes is not None else None, progress)
+    clock = _Clock(search, calibration)
+    bar = _progress(clock.steps(len(sites)), progress)
 
     def attend_factory(site, plan, context):
         def attend(q, k, v):
@@ -770,9 +768,9 @@ class _Clock:
     """Wall time per scene and in all, and the CUDA peak memory, for the search record's ``timing``; per scene also
     a line for stderr that splits the scene's time (so that a run stopped before the end still says where it went)."""
 
-    def __init__(self, search: HeadSearch, num_scenes: int | None):
+    def __init__(self, search: HeadSearch, scenes: Iterable):
         self.search = search
-        self.num_scenes = num_scenes  # None: not known ahead (an iterator of scenes)
+        self.num_scenes = len(scenes) if hasattr(scenes, "__len__") else None  # None: an iterator, not known ahead
         self.start = self.last = time.perf_counter()
         self.scene_s: list[float] = []
         self.scene_scoring_s: list[float] = []
@@ -781,6 +779,10 @@ class _Clock:
         self._estimated = False
         if torch.cuda.is_available():
             torch.cuda.reset_peak_memory_stats()
+
+    def steps(self, layers: int) -> int | None:
+        """The progress bar's total, a step per layer and scene; None when the scenes are not counted ahead."""
+        return self.num_scenes * layers if self.num_scenes is not None else None
 
     def estimate_note(self) -> str | None:
         """Once, as soon as the calibration layout is known: the table's estimate of the search's attention work
