@@ -138,6 +138,8 @@ class Config:
     """Frame count at which it ran out of memory (larger ones are skipped)."""
     qk_prep: str = "upstream"
     """``$SAF3R_QK_PREP`` of its forwards (patched configurations; ``--qk-prep``)."""
+    sparse_sdpa: str = "default"
+    """``$SAF3R_SPARSE_SDPA`` of its forwards (patched configurations; ``--sparse-sdpa``)."""
 
     @property
     def all_dense(self) -> bool:
@@ -332,10 +334,11 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
             log(f"[{name}] {label} profile {spec}: {exc}")
     if "stride" in args.configs:
         patched += [Config(f"stride-{target:.2f}", on_lean, sparsity_target=target) for target in args.sparsity]
-    for config in patched:  # each patched configuration once per --qk-prep mode; "+MODE" past the first
+    for config in patched:  # once per --qk-prep and --sparse-sdpa mode; "+MODE" for each past its first
         for i, mode in enumerate(args.qk_prep):
-            configs.append(dataclasses.replace(config, label=config.label + (f"+{mode}" if i else ""),
-                                               qk_prep=mode))
+            for j, sdpa in enumerate(args.sparse_sdpa):
+                label = config.label + (f"+{mode}" if i else "") + (f"+{sdpa}" if j else "")
+                configs.append(dataclasses.replace(config, label=label, qk_prep=mode, sparse_sdpa=sdpa))
 
     if args.compile_regions:
         entry["compiled"] = compile_regions(adapter, model, args.compile_regions, args.compile_backend)
@@ -369,7 +372,9 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
                     if lean_path is not None:
                         lean_path.set(config.lean)
                     record["qk_prep"] = config.qk_prep if profile is not None else "upstream (unpatched)"
+                    record["sparse_sdpa"] = config.sparse_sdpa if profile is not None else "(unpatched)"
                     os.environ["SAF3R_QK_PREP"] = config.qk_prep
+                    os.environ["SAF3R_SPARSE_SDPA"] = config.sparse_sdpa
                     try:
                         record.update(measure(model, adapter, profile, frames, image_hw, args, timer,
                                               1 if warmup else args.repeats))
@@ -397,6 +402,7 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
     finally:
         timer.remove()
         os.environ.pop("SAF3R_QK_PREP", None)
+        os.environ.pop("SAF3R_SPARSE_SDPA", None)
         if lean_path is not None:
             lean_path.set(False)
 
@@ -545,6 +551,7 @@ def environment(args) -> dict:
 # ---- command line -------------------------------------------------------------------------------------------------
 def parse_args(argv=None):
     from saf3r_adapters.kit.attention import QK_PREPS
+    from saf3r_kernels.attend import SPARSE_SDPA_CHOICES
 
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -562,6 +569,9 @@ def parse_args(argv=None):
     parser.add_argument("--qk-prep", nargs="+", default=[QK_PREPS[0]], choices=QK_PREPS,
                         help="q/k preparation of the patched configurations (SAF3R_QK_PREP); several: each patched "
                              "configuration once per mode, the later ones labelled LABEL+MODE")
+    parser.add_argument("--sparse-sdpa", nargs="+", default=[SPARSE_SDPA_CHOICES[0]], choices=SPARSE_SDPA_CHOICES,
+                        help="attention on the kept keys of the patched configurations (SAF3R_SPARSE_SDPA, e.g. "
+                             "8bit); several: as --qk-prep, labelled LABEL+MODE past the first")
     parser.add_argument("--sparsity", nargs="*", type=float, help="uniform-stride sparsity targets (default "
                         "0.90 0.95; none with --quick)")
     parser.add_argument("--backend", choices=["auto", "fast", "reference"],
@@ -621,6 +631,8 @@ def parse_args(argv=None):
         parser.error("--repeats must be >= 1")
     if len(set(args.qk_prep)) != len(args.qk_prep):
         parser.error("--qk-prep: each mode once")
+    if len(set(args.sparse_sdpa)) != len(args.sparse_sdpa):
+        parser.error("--sparse-sdpa: each mode once")
     args.warmup_frames = args.warmup_frames or args.frames[0]
     args.backend = args.backend or ("fast" if args.device.type == "cuda" else "reference")
     dtype = args.dtype or ("bf16" if args.device.type == "cuda" else "fp32")

@@ -43,7 +43,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from saf3r_adapters.profiling.latency import CUDA_LAYOUT, CUDA_SHAPE, DINO_FEATURE_DIM  # noqa: E402
-from saf3r_kernels import DinoTopK, KernelContext, TokenLayout, fast, triton_qk  # noqa: E402
+from saf3r_kernels import DinoTopK, KernelContext, TokenLayout, fast, triton_8bit, triton_qk  # noqa: E402
 
 HOPPER = GPUTarget("cuda", 90, 32)
 SHARED_MEMORY_LIMIT = 232_448
@@ -122,6 +122,20 @@ def launch_qk_prep(layout: TokenLayout, tables: torch.dtype | None) -> None:
     triton_qk.norm_rope(q, torch.bfloat16, norm, rope)
 
 
+def launch_8bit(layout: TokenLayout, keys: str) -> None:
+    """8-bit attention (``SAF3R_SPARSE_SDPA=8bit``) on the inputs :func:`fast.shared_keys` and :func:`fast.own_frame`
+    hand over: a stride-4 key view (``stride``), gathered keys (``gathered``, as q-probe Top-K), each frame over its
+    own tokens (``frames``)."""
+    q, k, v = qkv(layout)
+    if keys == "stride":
+        triton_8bit.attention(q, k[:, :, 1::4], v[:, :, 1::4])
+    elif keys == "gathered":
+        index = torch.arange(0, layout.num_tokens, 6)
+        triton_8bit.attention(q, k.index_select(2, index), v.index_select(2, index))
+    else:
+        triton_8bit.attention(*(fast._frames(x, layout) for x in (q, k, v)))
+
+
 def launches_at(num_frames: int, grid: tuple[int, int] = GRID, special_before: int = SPECIAL):
     """``(label, what makes the launches)`` of every GPU path at ``num_frames`` frames of ``grid`` patches."""
     layout = TokenLayout(num_frames=num_frames, grid=grid, special_before=special_before)
@@ -133,6 +147,8 @@ def launches_at(num_frames: int, grid: tuple[int, int] = GRID, special_before: i
     for label, tables in (("qk_prep/fp32_tables", torch.float32), ("qk_prep/bf16_tables", torch.bfloat16),
                           ("qk_prep/no_rope", None)):
         yield label, lambda tables=tables: launch_qk_prep(layout, tables)
+    for keys in ("stride", "gathered", "frames"):
+        yield f"sparse_sdpa_8bit/{keys}", lambda keys=keys: launch_8bit(layout, keys)
 
 
 def specializations(frames: list[int], backend, grid: tuple[int, int] = GRID, special_before: int = SPECIAL) -> dict:
@@ -179,6 +195,12 @@ def resource_usage(cubin: bytes) -> dict:
         report = subprocess.run([str(tool), "-res-usage", str(path)], capture_output=True, text=True).stdout
     found = re.search(r"REG:(\d+) STACK:(\d+)", report)
     return {"registers": int(found[1]), "stack_bytes": int(found[2])} if found else {}
+
+
+def tensor_core_ops(ptx: str) -> list[str]:
+    """The distinct tensor-core instructions of a kernel's PTX (Hopper's ``wgmma.mma_async`` with its shape and
+    types, or ``mma.sync``), without their operands: which unit and input type its dots run on."""
+    return sorted(set(re.findall(r"\b(wgmma\.mma_async[\w.]*|mma\.sync[\w.]*)", ptx)))
 
 
 def blocks_per_sm(registers: int, num_warps: int, shared_bytes: int) -> int:
@@ -233,14 +255,16 @@ def check(args: argparse.Namespace) -> int:
             seconds, kernel = compile_for(entry["launch"], backend)
             row.update(compile_s=round(seconds, 3), shared_bytes=kernel.metadata.shared,
                        num_warps=kernel.metadata.num_warps, num_stages=kernel.metadata.num_stages,
-                       **resource_usage(kernel.asm["cubin"]))
+                       tensor_core_ops=tensor_core_ops(kernel.asm["ptx"]), **resource_usage(kernel.asm["cubin"]))
             if "registers" in row:
                 row["blocks_per_sm"] = blocks_per_sm(row["registers"], row["num_warps"], row["shared_bytes"])
             if kernel.metadata.shared > SHARED_MEMORY_LIMIT:
                 failures.append(f"{name} ({', '.join(row['paths'])}): {kernel.metadata.shared} B of shared memory, "
                                 f"over the card's {SHARED_MEMORY_LIMIT}")
         except Exception as error:  # a compile error is a result here, written and counted
-            row["error"] = f"{type(error).__name__}: {str(error).splitlines()[0] if str(error) else ''}"
+            # Triton's CompilationError puts the place first and the message last, with the source between.
+            lines = [line for line in str(error).splitlines() if line.strip()]
+            row["error"] = f"{type(error).__name__}: {' '.join(dict.fromkeys(lines[:1] + lines[-1:]))}"
             failures.append(f"{name} ({', '.join(row['paths'])}): does not compile: {row['error']}")
         rows.append(row)
         print(f"{name}: {row.get('compile_s', '-')} s, {row.get('shared_bytes', '-')} B shared, "

@@ -3,8 +3,9 @@
 Why a choice: a patched layer calls SDPA at many shapes (one per kept-key count and head-run width), and PyTorch's
 default cuDNN backend builds an execution plan for every new shape, which a new process pays again at every new S
 (BENCHMARKS.md, cold start). The flash and memory-efficient backends plan nothing per shape; one call per head
-keeps cuDNN and leaves it the kept-key counts alone to plan, not each times every run width. An all-dense layer
-plan (``dispatch.run_layer``) and the model's own frame attention never come here: they keep torch's default.
+keeps cuDNN and leaves it the kept-key counts alone to plan, not each times every run width. ``8bit`` is issue 9's
+8-bit lever: saf3r's INT8/FP8 attention kernel (:mod:`.triton_8bit`) on the kept keys. An all-dense layer plan
+(``dispatch.run_layer``) and the model's own frame attention never come here: they keep torch's default.
 """
 from __future__ import annotations
 
@@ -13,11 +14,13 @@ import os
 import torch
 import torch.nn.functional as F
 
-SPARSE_SDPA_CHOICES = ("default", "flash", "per_head")
+SPARSE_SDPA_CHOICES = ("default", "flash", "per_head", "8bit")
 """``default``: torch picks the backend (cuDNN first on Hopper). ``flash``: flash, then memory-efficient, then math
 (the last two where flash does not take the inputs, e.g. fp32 or a head dim over 256). ``per_head``: torch's
 choice, one call per head (each head's math is the same as in one call; one head's output more is alive), on
-views laid out for ``TORCH_CUDNN_SDPA_AVOID_RECOMPILE=1`` (:func:`one_head`)."""
+views laid out for ``TORCH_CUDNN_SDPA_AVOID_RECOMPILE=1`` (:func:`one_head`). ``8bit``: q·kᵀ in INT8, p·v in FP8,
+softmax and accumulation in fp32 (:func:`triton_8bit.attention`) where it runs (CUDA, a head dim of 32–256), else
+``default``; opt-in until the device shows where it pays."""
 
 
 def sparse_sdpa_choice() -> str:
@@ -32,6 +35,12 @@ def attend(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
     """``softmax(q kᵀ / √D) v`` for ``q [..., M, D]`` over ``k, v [..., L, D]`` (SDPA's calling convention), under
     :func:`sparse_sdpa_choice`'s backends."""
     choice = sparse_sdpa_choice()
+    if choice == "8bit":
+        from . import triton_8bit  # imports Triton: only when chosen
+
+        if triton_8bit.runs_on(q) and triton_8bit.supports(q, k, v):
+            return triton_8bit.attention(q, k, v)
+        return F.scaled_dot_product_attention(q, k, v)
     if choice == "per_head" and q.dim() >= 3 and q.shape[-3] > 1:
         return _per_head(q, k, v)
     if choice != "flash":

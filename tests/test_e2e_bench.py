@@ -176,3 +176,24 @@ def test_qk_prep_modes_run_each_patched_configuration_once_per_mode(tmp_path):
     assert all(r["status"] == "ok" for r in runs.values())
     bad = subprocess.run(cmd[:-1] + ["upstream"], capture_output=True, text=True, cwd=REPO, timeout=120)
     assert bad.returncode == 2 and "--qk-prep: each mode once" in bad.stderr.strip().splitlines()[-1]
+
+
+def test_sparse_sdpa_modes_run_each_patched_configuration_once_per_mode(tmp_path):
+    """--sparse-sdpa default 8bit: every patched configuration twice (``LABEL`` and ``LABEL+8bit``), each record
+    naming its mode; a mode named twice is exit 2. DA3's tiny model has VGGT's head dim (64, which the 8-bit kernel
+    takes; the tiny VGGT's 16 it does not), so its kernel runs, under the Triton interpreter."""
+    pytest.importorskip("depth_anything_3")
+    pytest.importorskip("triton")
+    out = tmp_path / "e2e.json"
+    cmd = [sys.executable, str(REPO / "benchmarks" / "e2e_bench.py"), "--out", str(out), "--device", "cpu",
+           "--tiny", "--models", "da3-giant", "--frames", "3", "--configs", "dense", "saf3r",
+           "--profile", "s4=uniform:stride,stride=4", "--sparse-sdpa", "default", "8bit"]
+    done = subprocess.run(cmd, capture_output=True, text=True, cwd=REPO, timeout=300,
+                          env={**os.environ, "TRITON_INTERPRET": "1"})
+    assert done.returncode == 0, done.stderr[-3000:]
+    runs = {r["config"]: r for r in json.loads(out.read_text())["models"]["da3-giant"]["runs"]}
+    assert {label: r["sparse_sdpa"] for label, r in runs.items()} == {
+        "dense": "(unpatched)", "saf3r-s4": "default", "saf3r-s4+8bit": "8bit"}
+    assert all(r["status"] == "ok" for r in runs.values())
+    bad = subprocess.run(cmd[:-1] + ["default"], capture_output=True, text=True, cwd=REPO, timeout=120)
+    assert bad.returncode == 2 and "--sparse-sdpa: each mode once" in bad.stderr.strip().splitlines()[-1]

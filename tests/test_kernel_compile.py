@@ -45,9 +45,17 @@ def test_every_launch_compiles_for_hopper_once_for_every_frame_count(tmp_path):
     assert {f"dino/{name}" for name in module.DINO_SPECS if name.startswith("block")} <= paths
     assert {f"dino/token_qk_k4/{schedule}" for schedule in ("block_diagonal", "shared_keys", "shared_keys_64")} <= paths
     assert {"qk_prep/fp32_tables", "qk_prep/bf16_tables", "qk_prep/no_rope"} <= paths
+    assert {f"sparse_sdpa_8bit/{keys}" for keys in ("stride", "gathered", "frames")} <= paths
     kernels = {row["kernel"] for row in result["kernels"]}
     assert kernels == {"_per_frame_topk_kernel", "_query_attention_kernel", "_tile_attention_kernel",
-                       "_norm_rope_kernel"}
+                       "_norm_rope_kernel", "_quantize_kernel", "_attention_kernel"}
+    # 8-bit attention runs q·kᵀ on Hopper's int8 and p·v on its e4m3 tensor-core instruction
+    rows = [row for row in result["kernels"] if row["kernel"] == "_attention_kernel"]
+    assert len(rows) == 1, rows
+    ops = rows[0]["tensor_core_ops"]
+    assert len(ops) == 2 and all(op.startswith("wgmma.mma_async") for op in ops), ops
+    assert {op.rsplit(".", 3)[-3:][0] for op in ops} == {"s32", "f32"} and any(".s8.s8" in op for op in ops), ops
+    assert any(op.endswith(".e4m3.e4m3") for op in ops), ops
     for row in result["kernels"]:
         assert row["frames"] == [2, 3, 4, 16], row
         assert 0 <= row["shared_bytes"] <= result["shared_memory_limit"], row

@@ -1,0 +1,274 @@
+"""8-bit attention on the kept keys (``SAF3R_SPARSE_SDPA=8bit``, :mod:`saf3r_kernels.triton_8bit`) against the
+float64 oracle, with flash-attention's 2× rule taken against the baseline of the same precision: the kernel's algorithm
+run in float64 on the same int8 and e4m3 values (:func:`_emulated`). 8 bits round q, k, v and the probabilities far
+more than bf16 does, so bf16's error is no baseline for it; the emulation holds the kernel to what its quantization
+allows, a bound on the emulation's own error (:data:`ERROR_BOUND`) holds the scheme to what 8-bit attention
+reaches, and the kernel must stay within a quarter of that error of the emulation.
+
+The kernels run under the Triton interpreter in one child process (``interpreter_child.py``).
+"""
+from __future__ import annotations
+
+import pytest
+import torch
+import torch.nn.functional as F
+
+import interpreter_child
+
+ERROR_BOUND = 0.06
+"""Relative error (‖·‖₂) the emulated 8-bit attention keeps against float64 on these unit-normal inputs: about 0.04
+on the CPU, from int8 q·k (1 %) and e4m3 p and v (3 % each: 3 mantissa bits)."""
+
+
+def _inputs(batch, heads, queries, keys, dim, dtype, seed=0, key_stride=1, frames=False):
+    """q ``[B, H, M, D]``; k, v ``[B, H, L, D]`` as strided views when ``key_stride`` > 1 (a stride head's kept
+    keys), or as one frame per batch row of a ``[B, M, H, D]`` projection when ``frames`` (own-frame attention's
+    non-contiguous views). k has a mean offset, which the kernel's smoothing removes."""
+    gen = torch.Generator().manual_seed(seed)
+    q = torch.randn(batch, heads, queries, dim, generator=gen)
+    k = torch.randn(batch, heads, keys * key_stride, dim, generator=gen) + 0.5
+    v = torch.randn(batch, heads, keys * key_stride, dim, generator=gen)
+    if frames:
+        q, k, v = (x.transpose(1, 2).contiguous().transpose(1, 2) for x in (q, k, v))
+    q, k, v = q.to(dtype), k.to(dtype), v.to(dtype)
+    return q, k[:, :, ::key_stride], v[:, :, ::key_stride]
+
+
+def _emulated(q, k, v):
+    """The kernel's algorithm in float64 on the int8 and e4m3 values it computes with: blocks of 128 queries over
+    blocks of 64 keys, online softmax from the running maximum, probabilities times 448 rounded by torch's e4m3
+    cast."""
+    from saf3r_kernels import triton_8bit
+
+    *batch, m, dim = q.shape
+    length = k.shape[-2]
+    q8, q_scale = triton_8bit.quantize(q, triton_8bit.QUERY_BLOCK, int8=True,
+                                       extra_scale=dim ** -0.5 * triton_8bit.LOG2E)
+    k8, k_scale = triton_8bit.quantize(k, triton_8bit.KEY_BLOCK, int8=True, smooth=True)
+    v8, v_scale = triton_8bit.quantize(v, triton_8bit.KEY_BLOCK, per_channel=True, transpose=True)
+    qd = (q8.double() * q_scale.double().repeat_interleave(triton_8bit.QUERY_BLOCK, 1)[..., None])[:, :m]
+    kd = k8.double() * k_scale.double().repeat_interleave(triton_8bit.KEY_BLOCK, 1)[..., None]
+    vd = v8.double().transpose(1, 2)
+    m_i = torch.full(qd.shape[:2], float("-inf"), dtype=torch.float64)
+    l_i = torch.zeros_like(m_i)
+    acc = torch.zeros_like(qd)
+    for start in range(0, kd.shape[1], triton_8bit.KEY_BLOCK):
+        cols = slice(start, start + triton_8bit.KEY_BLOCK)
+        s = qd @ kd[:, cols].transpose(1, 2)
+        s[:, :, max(0, length - start):] = float("-inf")
+        m_new = torch.maximum(m_i, s.amax(-1))
+        alpha, p = torch.exp2(m_i - m_new), torch.exp2(s - m_new[..., None])
+        l_i = l_i * alpha + p.sum(-1)
+        p8 = (p * 448).float().to(torch.float8_e4m3fn).double()
+        acc = acc * alpha[..., None] + p8 @ vd[:, cols]
+        m_i = m_new
+    out = acc * (v_scale.double() / 448)[:, None, :] / l_i[..., None]
+    return out.view(*batch, m, dim)
+
+
+def _exact(q, k, v):
+    return F.scaled_dot_product_attention(q.double(), k.double(), v.double())
+
+
+def _relative(out, ref):
+    return ((out.double() - ref).norm() / ref.norm()).item()
+
+
+def _attention_case(batch, heads, queries, keys, dim, dtype, **layout):
+    """``(kernel's error, emulation's error)`` against float64, for the 2× rule; also fails if the emulation's own
+    error exceeds :data:`ERROR_BOUND`, or the output's shape, dtype or layout is not SDPA's."""
+    from saf3r_kernels import triton_8bit
+
+    q, k, v = _inputs(batch, heads, queries, keys, dim, dtype, **layout)
+    out = triton_8bit.attention(q, k, v)
+    if out.shape != q.shape or out.dtype != q.dtype or not out.is_contiguous():
+        raise AssertionError(f"output {tuple(out.shape)} {out.dtype}, contiguous {out.is_contiguous()}")
+    exact, emulation = _exact(q, k, v), _emulated(q, k, v)
+    emulated = _relative(emulation, exact)
+    if emulated > ERROR_BOUND:
+        raise AssertionError(f"emulated 8-bit error {emulated:.3g} > {ERROR_BOUND}")
+    # The kernel is the emulated algorithm: it differs from it by the fp32 rounding of scores and probabilities
+    # (which now and then moves a probability across an e4m3 rounding boundary), far less than 8 bits' own error.
+    apart = (out.double() - emulation).norm().item() / exact.norm().item()
+    if apart > 0.25 * emulated + 1e-6:
+        raise AssertionError(f"kernel differs from the emulation by {apart:.3g}, 8 bits' error is {emulated:.3g}")
+    return _relative(out, exact), emulated
+
+
+def _quantize_case(rows, int8=False, smooth=False, per_channel=False, transpose=False):
+    """Largest dequantization error of :func:`triton_8bit.quantize` in units of the rounding it allows (half a step:
+    of int8 at the block's scale, of e4m3's 3 mantissa bits at the element's own), so at most 1; pad rows zero and the
+    scales as defined."""
+    from saf3r_kernels import triton_8bit
+
+    gen = torch.Generator().manual_seed(1)
+    x = (torch.randn(2, 3, 200, 32, generator=gen) * torch.logspace(-3, 2, 32)).transpose(1, 2).transpose(1, 2)
+    x = x + 0.3 if smooth else x
+    x8, scales = triton_8bit.quantize(x, rows, int8=int8, smooth=smooth, per_channel=per_channel,
+                                      transpose=transpose)
+    if x8.dtype != (torch.int8 if int8 else torch.float8_e4m3fn):
+        raise AssertionError(f"quantized dtype {x8.dtype}")
+    values = x8.float().transpose(1, 2) if transpose else x8.float()  # [n, Lp, D]
+    if values.shape != (6, triton_8bit.triton.cdiv(200, rows) * rows, 32):
+        raise AssertionError(f"quantized shape {tuple(x8.shape)}")
+    if values[:, 200:].abs().max() > 0:
+        raise AssertionError("pad rows are not zero")
+    source = x.reshape(6, 200, 32)
+    if smooth:
+        source = source - source.mean(1, keepdim=True)
+    top = 127 if int8 else 448
+    if per_channel:
+        step_scale = scales[:, None, :]  # [n, 1, D]
+        expected = source.abs().amax(1) / top
+    else:
+        step_scale = scales.repeat_interleave(rows, 1)[:, :200, None]  # [n, L, 1]
+        expected = torch.stack([source[:, i:i + rows].abs().amax((1, 2)) for i in range(0, 200, rows)], 1) / top
+    if not torch.allclose(scales, expected, rtol=1e-6, atol=0):
+        raise AssertionError(f"scales are not the blocks' (or channels') max over {top}")
+    scaled = source / step_scale
+    if int8:
+        half_step = torch.full_like(scaled, 0.5)
+    else:  # e4m3's half step at |x|: 2^(floor(log2|x|) - 4), at least the subnormal half step 2^-10
+        half_step = torch.exp2(torch.floor(torch.log2(scaled.abs().clamp_min(2 ** -6))) - 4)
+    return ((values[:, :200] - scaled).abs() / half_step).max().item()
+
+
+def _cast_case():
+    """Mismatches between the kernels' float → e4m3 rounding and torch's cast, as float values (±0 equal), over
+    normal, subnormal and saturating inputs."""
+    import triton
+    import triton.language as tl
+    from saf3r_kernels import triton_8bit
+
+    globals()["triton_8bit"] = triton_8bit  # the interpreter runs a kernel with its module's globals, not closures
+
+    @triton.jit
+    def cast(x_ptr, y_ptr, N: tl.constexpr):
+        offs = tl.arange(0, N)
+        tl.store(y_ptr + offs, triton_8bit._to_e4m3(tl.load(x_ptr + offs), True))
+
+    gen = torch.Generator().manual_seed(2)
+    x = torch.cat([(torch.rand(12000, generator=gen) * 2 - 1) * 470, (torch.rand(3000, generator=gen) * 2 - 1) / 30,
+                   (torch.rand(1000, generator=gen) * 2 - 1) / 500, torch.tensor([448.0, -448.0, 500.0, 2 ** -10])])
+    x = F.pad(x, (0, 16384 - x.numel()))
+    y = torch.empty(16384, dtype=torch.float8_e4m3fn)
+    cast[(1,)](x, y, 16384)
+    return float((y.float() != x.clamp(-448, 448).to(torch.float8_e4m3fn).float()).sum())
+
+
+def _attend_case(dim):
+    """``fast.shared_keys`` on a stride head's kept keys under ``SAF3R_SPARSE_SDPA=8bit``: the 2× rule against the
+    emulation, so the choice reaches the kernel."""
+    import os
+
+    from saf3r_kernels import KernelContext, Stride, TokenLayout, fast
+
+    layout = TokenLayout(num_frames=3, grid=(6, 8), special_before=2)
+    q, k, v = _inputs(1, 2, layout.num_tokens, layout.num_tokens, dim, torch.float32)
+    spec = Stride(stride=3, keep_special=False, keep_anchor=False)
+    os.environ["SAF3R_SPARSE_SDPA"] = "8bit"
+    try:
+        out = fast.shared_keys(spec, q, k, v, KernelContext(layout))
+    finally:
+        del os.environ["SAF3R_SPARSE_SDPA"]
+    kept = slice(spec.offset, None, spec.stride)
+    exact = _exact(q, k[:, :, kept], v[:, :, kept])
+    return _relative(out, exact), _relative(_emulated(q, k[:, :, kept], v[:, :, kept]), exact)
+
+
+def _adapter_case(name="da3"):
+    """A tiny model (DA3's: head dim 64) patched with a stride-2 profile, under ``SAF3R_SPARSE_SDPA=8bit`` against
+    ``default``: the largest relative change of an output; fails unless the 8-bit kernel ran in every patched layer."""
+    import os
+
+    import saf3r_adapters as saf3r
+    from saf3r_adapters.core.registry import get_registry
+    from saf3r_adapters.testing import flatten_outputs, relative_change
+    from saf3r_kernels import triton_8bit
+
+    adapter = get_registry().adapter(name)
+    torch.manual_seed(0)
+    model = adapter.tiny().eval()
+    args, kwargs = adapter.example_inputs(model, 3, adapter.tiny_image_hw)
+    calls, real = [], triton_8bit.attention
+
+    def counting(*a):
+        calls.append(1)
+        return real(*a)
+
+    outputs = {}
+    triton_8bit.attention = counting
+    try:
+        for mode in ("default", "8bit"):
+            os.environ["SAF3R_SPARSE_SDPA"] = mode
+            profile = saf3r.uniform_profile(model, "stride", adapter=adapter, stride=2)
+            with saf3r.patch(model, profile, adapter=adapter) as handle, torch.no_grad():
+                outputs[mode] = flatten_outputs(model(*args, **kwargs))
+    finally:
+        triton_8bit.attention = real
+        os.environ.pop("SAF3R_SPARSE_SDPA", None)
+    if len(calls) < len(handle.sites):
+        raise AssertionError(f"the 8-bit kernel ran {len(calls)} times for {len(handle.sites)} patched layers")
+    return max(relative_change(outputs["8bit"], outputs["default"]).values())
+
+
+def _interpreter_cases():
+    cases = []
+    for dtype in (torch.float32, torch.float16):
+        tag = str(dtype).removeprefix("torch.")
+        for batch, heads, queries, keys, dim in ((1, 2, 300, 200, 64), (2, 1, 1, 1, 64), (1, 1, 129, 65, 32),
+                                                 (1, 2, 64, 130, 128)):
+            cases.append((f"attention-b{batch}-h{heads}-m{queries}-l{keys}-d{dim}-{tag}",
+                          lambda a=(batch, heads, queries, keys, dim, dtype): _attention_case(*a), "2x"))
+        cases.append((f"attention-strided-keys-{tag}",
+                      lambda dtype=dtype: _attention_case(1, 2, 150, 90, 64, dtype, key_stride=3), "2x"))
+        cases.append((f"attention-frame-views-{tag}",
+                      lambda dtype=dtype: _attention_case(3, 2, 70, 70, 64, dtype, frames=True), "2x"))
+    for rows in (64, 128):
+        for name, kw in (("int8-blocks", {"int8": True}), ("int8-smooth", {"int8": True, "smooth": True}),
+                         ("e4m3-blocks", {}), ("e4m3-per-channel-transposed", {"per_channel": True,
+                                                                               "transpose": True})):
+            cases.append((f"quantize-{rows}-{name}", lambda rows=rows, kw=kw: _quantize_case(rows, **kw), 1.0))
+    cases.append(("cast-rounds-as-torch", _cast_case, 0.0))
+    cases.append(("attend-stride-head-8bit", lambda: _attend_case(64), "2x"))
+    cases.append(("adapter-da3-stride2-8bit", _adapter_case, 0.03))
+    return cases
+
+
+@pytest.fixture(scope="module")
+def interpreter_results():
+    return interpreter_child.child_results(__file__)
+
+
+@pytest.mark.parametrize("name", [name for name, _, _ in _interpreter_cases()])
+def test_8bit_kernels_under_interpreter(interpreter_results, name):
+    interpreter_child.check(interpreter_results, name)
+
+
+def test_8bit_choice_falls_back_to_sdpa_where_the_kernel_does_not_run(monkeypatch):
+    """On a CPU tensor without the interpreter, or a head dim the kernel does not take, ``8bit`` is torch's SDPA."""
+    pytest.importorskip("triton")
+    from saf3r_kernels import attend as attend_module
+
+    monkeypatch.setenv("SAF3R_SPARSE_SDPA", "8bit")
+    for dim in (64, 24):
+        q, k, v = torch.randn(3, 1, 2, 9, dim).unbind(0)
+        assert torch.equal(attend_module.attend(q, k, v), F.scaled_dot_product_attention(q, k, v))
+
+
+def test_8bit_supports_sdpa_convention_inputs_only():
+    pytest.importorskip("triton")
+    from saf3r_kernels import triton_8bit
+
+    q, k = torch.empty(1, 2, 5, 64), torch.empty(1, 2, 7, 64)
+    assert triton_8bit.supports(q, k, k)
+    assert not triton_8bit.supports(q[0, 0], k[0, 0], k[0, 0])  # no head dim
+    assert not triton_8bit.supports(q[..., :48], k[..., :48], k[..., :48])  # 48 is no power of two
+    assert not triton_8bit.supports(q, k[:, :1], k[:, :1])  # other heads
+    assert not triton_8bit.supports(q, k[:, :, :0], k[:, :, :0])  # no key
+    with pytest.raises(ValueError, match=r"8-bit attention: unsupported inputs q \(1, 2, 5, 48\)"):
+        triton_8bit.attention(q[..., :48], k[..., :48], k[..., :48])
+
+
+if __name__ == "__main__":
+    interpreter_child.run_cases(_interpreter_cases())
