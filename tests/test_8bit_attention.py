@@ -9,11 +9,19 @@ The kernels run under the Triton interpreter in one child process (``interpreter
 """
 from __future__ import annotations
 
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
 import pytest
 import torch
 import torch.nn.functional as F
 
 import interpreter_child
+
+REPO = Path(__file__).resolve().parents[1]
 
 ERROR_BOUND = 0.06
 """Relative error (‖·‖₂) the emulated 8-bit attention keeps against float64 on these unit-normal inputs: about 0.04
@@ -268,6 +276,47 @@ def test_8bit_supports_sdpa_convention_inputs_only():
     assert not triton_8bit.supports(q, k[:, :, :0], k[:, :, :0])  # no key
     with pytest.raises(ValueError, match=r"8-bit attention: unsupported inputs q \(1, 2, 5, 48\)"):
         triton_8bit.attention(q[..., :48], k[..., :48], k[..., :48])
+
+
+def test_scheme_comparison_prefers_int8_for_qk(tmp_path):
+    """``benchmarks/attention_8bit_schemes.py`` on a small shape: every scheme's error, and the reason the kernel
+    takes int8 for q·kᵀ (on peaked scores int8 q·kᵀ is more accurate than e4m3, alone and in the whole scheme)."""
+    out = tmp_path / "schemes.json"
+    done = subprocess.run([sys.executable, str(REPO / "benchmarks" / "attention_8bit_schemes.py"), "--out", str(out),
+                           "--heads", "2", "--queries", "256", "--keys", "512"], capture_output=True, text=True,
+                          timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    errors = json.loads(out.read_text())["relative_error"]
+    assert set(errors) == {"flat", "peaked"}
+    for row in errors.values():
+        assert all(0 < value < 0.2 for value in row.values()), row
+        assert row["bf16_sdpa"] < row["int8_qk+e4m3_pv"]
+    peaked = errors["peaked"]
+    assert peaked["int8_qk_only"] < peaked["e4m3_qk_only"] / 2
+    assert peaked["int8_qk+e4m3_pv"] < peaked["e4m3_qk+e4m3_pv"]
+
+
+def test_bench_runs_on_a_tiny_layout(tmp_path):
+    """``benchmarks/attention_8bit_bench.py`` in its CPU smoke-test mode: a row per case with its times and both
+    errors, the 8-bit error the larger; no GPU is bad input (exit 2, one line)."""
+    pytest.importorskip("triton")
+    out = tmp_path / "bench.json"
+    script = str(REPO / "benchmarks" / "attention_8bit_bench.py")
+    done = subprocess.run([sys.executable, script, "--out", str(out), "--frames", "2", "--device", "cpu", "--tiny",
+                           "--repeats", "1"], capture_output=True, text=True, timeout=300,
+                          env={**os.environ, "TRITON_INTERPRET": "1"})
+    assert done.returncode == 0, done.stderr[-3000:]
+    runs = json.loads(out.read_text())["runs"]
+    assert [row["case"] for row in runs] == ["stride4", "stride8", "qprobe_every6", "anchor_frame", "own_frame"]
+    for row in runs:
+        assert row["sdpa_default_s"] > 0 and row["8bit_s"] > 0 and row["8bit_quantize_s"] > 0
+        for label in ("flat", "peaked"):
+            assert 0 < row[f"{label}_rel_err_bf16"] < row[f"{label}_rel_err_8bit"] < 0.1, row
+    bad = subprocess.run([sys.executable, script, "--out", str(tmp_path / "none.json"), "--device", "cpu"],
+                         capture_output=True, text=True, timeout=120,
+                         env={k: v for k, v in os.environ.items() if k != "TRITON_INTERPRET"})
+    assert bad.returncode == 2 and "does not run on cpu" in bad.stderr.strip().splitlines()[-1]
+    assert not (tmp_path / "none.json").exists()
 
 
 if __name__ == "__main__":
