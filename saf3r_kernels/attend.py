@@ -19,8 +19,8 @@ SPARSE_SDPA_CHOICES = ("default", "flash", "per_head", "8bit")
 (the last two where flash does not take the inputs, e.g. fp32 or a head dim over 256). ``per_head``: torch's
 choice, one call per head (each head's math is the same as in one call; one head's output more is alive), on
 views laid out for ``TORCH_CUDNN_SDPA_AVOID_RECOMPILE=1`` (:func:`one_head`). ``8bit``: q·kᵀ in INT8, p·v in FP8,
-softmax and accumulation in fp32 (:func:`triton_8bit.attention`) where it runs (CUDA, a head dim of 32–256), else
-``default``; opt-in until the device shows where it pays."""
+softmax and accumulation in fp32 (:func:`triton_8bit.attention`) where it runs (CUDA; a head dim of 32, 64, 128
+or 256), else ``default``; opt-in until the device shows where it pays."""
 
 
 def sparse_sdpa_choice() -> str:

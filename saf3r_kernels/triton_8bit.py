@@ -12,9 +12,9 @@ Two kernels, each with one launch configuration and every length left unspeciali
 :func:`quantize` (one pass over a ``[..., L, D]`` tensor, any strides) and the attention. v is stored transposed
 (``[..., D, L]``): Hopper's 8-bit ``wgmma`` reads its second operand K-major, which for ``p · v`` means keys
 contiguous. Under ``TRITON_INTERPRET=1`` the float → e4m3 cast of Triton's interpreter rounds wrongly where rounding
-crosses a power of two (3.9.0: 127.6 becomes 64), so there the value is rounded to e4m3 in fp32 first
-(:func:`_to_e4m3`) and the cast is exact; on the GPU the cast is the hardware's (round to nearest even, saturating),
-the same values.
+crosses a power of two (3.9.0: 127.6 becomes 64; its fp32 → bf16 cast too), so there the value is rounded in fp32
+first (:func:`_round_mantissa`) and the cast is exact; on the GPU the cast is the hardware's (round to nearest even,
+saturating), the same values.
 """
 from __future__ import annotations
 
@@ -48,17 +48,20 @@ def supports(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor) -> bool:
 
 
 @triton.jit
+def _round_mantissa(x, DROP: tl.constexpr):
+    """fp32 ``x`` rounded to nearest even at ``23 − DROP`` mantissa bits, in the normal range (the carry runs into the
+    exponent): the rounding the interpreter's casts get wrong at powers of two."""
+    bits = x.to(tl.int32, bitcast=True)
+    bits = (bits + ((1 << (DROP - 1)) - 1) + ((bits >> DROP) & 1)) & -(1 << DROP)
+    return bits.to(tl.float32, bitcast=True)
+
+
+@triton.jit
 def _to_e4m3(x, INTERPRET: tl.constexpr):
     """``x`` (fp32, |x| ≤ 448 after the clamp) as e4m3, rounded to nearest even."""
     x = tl.minimum(tl.maximum(x, -E4M3_MAX), E4M3_MAX)
-    if INTERPRET:
-        # Normal range: keep 3 of fp32's 23 mantissa bits, rounding to nearest even; the carry runs into the exponent.
-        bits = x.to(tl.int32, bitcast=True)
-        bits = (bits + 0x7FFFF + ((bits >> 20) & 1)) & -1048576
-        normal = bits.to(tl.float32, bitcast=True)
-        # Subnormal range (|x| < 2⁻⁶, steps of 2⁻⁹): adding 1.5·2¹⁴ rounds fp32 to a multiple of 2⁻⁹.
-        subnormal = (x + 24576.0) - 24576.0
-        x = tl.where(tl.abs(x) < 0.015625, subnormal, normal)
+    if INTERPRET:  # 3 mantissa bits; below 2⁻⁶ subnormal steps of 2⁻⁹, which adding 1.5·2¹⁴ rounds to in fp32
+        x = tl.where(tl.abs(x) < 0.015625, (x + 24576.0) - 24576.0, _round_mantissa(x, 20))
     return x.to(tl.float8e4nv)
 
 
@@ -166,13 +169,17 @@ def _attention_kernel(
         m_i = m_new
     v_scale = tl.load(VScale + bh * D + d) / E4M3_MAX
     out = acc * v_scale[None, :] / l_i[:, None]
+    if INTERPRET and Out.dtype.element_ty == tl.bfloat16:  # the interpreter's bf16 cast has the e4m3 cast's fault
+        out = _round_mantissa(out, 16)
     tl.store(Out + bh * M * D + rows[:, None] * D + d[None, :], out.to(Out.dtype.element_ty),
              mask=(rows < M)[:, None])
 
 
 def attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
     """``softmax(q kᵀ / √D) v`` for ``q [..., M, D]`` over ``k, v [..., L, D]`` (SDPA's convention; the batch dims
-    the same, D in :data:`HEAD_DIMS`, any strides), in 8 bits → ``[..., M, D]`` in q's dtype, contiguous.
+    the same, D in :data:`HEAD_DIMS`, any strides), in 8 bits → ``[..., M, D]``, contiguous, in the dtype SDPA's
+    would have: autocast's where it is on for q's device (upstream's q/k preparation hands over fp32 q and k, which
+    SDPA casts), else q's.
 
     Memory beyond the output: 8-bit copies of q, k and v (one byte an element, padded to whole blocks) and their
     scales, and k's fp32 mean ``[..., D]``."""
@@ -181,13 +188,22 @@ def attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor) -> torch.Tensor
                          f"k {tuple(k.shape)}, v {tuple(v.shape)}")
     *batch, m, dim = q.shape
     length = k.shape[-2]
+    device = q.device.type
+    dtype = torch.get_autocast_dtype(device) if torch.is_autocast_enabled(device) else q.dtype
+    with torch.autocast(device, enabled=False):  # the interpreter would run parts of the kernels under it
+        return _attention(q, k, v, dtype).view(*batch, m, dim)
+
+
+def _attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, dtype: torch.dtype) -> torch.Tensor:
+    *_, m, dim = q.shape
+    length = k.shape[-2]
     q8, q_scale = quantize(q, QUERY_BLOCK, int8=True, extra_scale=dim ** -0.5 * LOG2E)
     k8, k_scale = quantize(k, KEY_BLOCK, int8=True, smooth=True)
     v8, v_scale = quantize(v, KEY_BLOCK, per_channel=True, transpose=True)
     n, q_blocks, k_blocks = q8.shape[0], q_scale.shape[1], k_scale.shape[1]
-    out = torch.empty(n, m, dim, dtype=q.dtype, device=q.device)
+    out = torch.empty(n, m, dim, dtype=dtype, device=q.device)
     _attention_kernel[(n * q_blocks,)](
         q8, q_scale, k8, k_scale, v8, v_scale, out, m, length, q_blocks, k_blocks,
         D=dim, BM=QUERY_BLOCK, BN=KEY_BLOCK, INTERPRET=_INTERPRET,
         **({} if _INTERPRET else {"num_warps": 8, "num_stages": 3}))
-    return out.view(*batch, m, dim)
+    return out

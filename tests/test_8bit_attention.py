@@ -220,6 +220,21 @@ def _adapter_case(name="da3"):
     return max(relative_change(outputs["8bit"], outputs["default"]).values())
 
 
+def _autocast_case():
+    """Under autocast the output has autocast's dtype, as SDPA's (fp32 q and k from upstream's q/k preparation, bf16
+    v), and the same values as the call without autocast, rounded to bf16: their relative difference."""
+    from saf3r_kernels import triton_8bit
+
+    q, k, v = _inputs(1, 2, 130, 70, 64, torch.float32)
+    plain = triton_8bit.attention(q, k, v.bfloat16())
+    with torch.autocast("cpu", dtype=torch.bfloat16):
+        cast = triton_8bit.attention(q, k, v.bfloat16())
+        sdpa = F.scaled_dot_product_attention(q, k, v.bfloat16())
+    if plain.dtype != torch.float32 or cast.dtype != sdpa.dtype != torch.bfloat16:
+        raise AssertionError(f"dtypes: plain {plain.dtype}, under autocast {cast.dtype}, SDPA {sdpa.dtype}")
+    return _relative(cast, plain.bfloat16().double())
+
+
 def _interpreter_cases():
     cases = []
     for dtype in (torch.float32, torch.float16):
@@ -240,6 +255,7 @@ def _interpreter_cases():
     cases.append(("cast-rounds-as-torch", _cast_case, 0.0))
     cases.append(("attend-stride-head-8bit", lambda: _attend_case(64), "2x"))
     cases.append(("adapter-da3-stride2-8bit", _adapter_case, 0.03))
+    cases.append(("autocast-output-dtype", _autocast_case, 1e-6))
     return cases
 
 
