@@ -18,7 +18,6 @@ saturating), the same values.
 """
 from __future__ import annotations
 
-import math
 import os
 
 import torch
