@@ -53,9 +53,9 @@ def test_every_launch_compiles_for_hopper_once_for_every_frame_count(tmp_path):
     rows = [row for row in result["kernels"] if row["kernel"] == "_attention_kernel"]
     assert len(rows) == 1, rows
     ops = rows[0]["tensor_core_ops"]
-    assert len(ops) == 2 and all(op.startswith("wgmma.mma_async") for op in ops), ops
-    assert {op.rsplit(".", 3)[-3:][0] for op in ops} == {"s32", "f32"} and any(".s8.s8" in op for op in ops), ops
-    assert any(op.endswith(".e4m3.e4m3") for op in ops), ops
+    assert all(op.startswith("wgmma.mma_async") for op in ops), ops
+    # each op ends in its accumulator's and its two inputs' types
+    assert sorted(op.split(".")[-3:] for op in ops) == [["f32", "e4m3", "e4m3"], ["s32", "s8", "s8"]], ops
     for row in result["kernels"]:
         assert row["frames"] == [2, 3, 4, 16], row
         assert 0 <= row["shared_bytes"] <= result["shared_memory_limit"], row
