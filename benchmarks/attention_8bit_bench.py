@@ -1,16 +1,15 @@
 """8-bit attention on the kept keys (``SAF3R_SPARSE_SDPA=8bit``: INT8 q·kᵀ, FP8 p·v) against the bf16 SDPA it would
-replace, per call, at
-the shapes a VGGT global layer hands over (issue 9 item 4: "8-bit attention on the kept keys, kept only where it
-pays, with its error against the fp32 oracle reported next to bf16's").
+replace, per call, at the shapes a VGGT global layer hands over (issue 9 item 4: "8-bit attention on the kept keys,
+kept only where it pays, with its error against the fp32 oracle reported next to bf16's").
 
 Shapes: VGGT's layout at 518×392 (``latency.CUDA_LAYOUT``: 1041 tokens a frame, 16 heads of 64) at each S; the
 kept keys of a stride-4 and a stride-8 head (strided views, as ``fast.shared_keys`` hands them), of a q-probe Top-K
 head keeping every sixth key (gathered), of the anchor frame, and each frame over its own tokens (``own_frame``).
 Per case: median seconds (CUDA events, after a warm-up) of torch's SDPA (its default backend, cuDNN on Hopper, and
-flash), of :func:`triton_8bit.attention` whole and of its quantization alone, and the attention FLOPs' rate; and the
-relative error ``‖O − O_ref‖ / ‖O_ref‖`` of bf16 SDPA and of 8-bit against float64 on the first ``--check-queries``
-queries of every head, for unit-normal q, k, v (``flat``: scores of standard deviation 1) and with q scaled by 4
-(``peaked``). Usage, from the repo root on the GPU machine::
+flash), of :func:`triton_8bit.attention` whole (also at the other ``--key-blocks``) and of its quantization alone, and
+the attention FLOPs' rate; and the relative error ``‖O − O_ref‖ / ‖O_ref‖`` of bf16 SDPA and of 8-bit against float64
+on the first ``--check-queries`` queries of every head, for unit-normal q, k, v (``flat``: scores of standard
+deviation 1) and with q scaled by 4 (``peaked``). Usage, from the repo root on the GPU machine::
 
     python benchmarks/attention_8bit_bench.py --out $OUT/attention_8bit.json --frames 300 500
 
@@ -70,6 +69,16 @@ def reference_error(out, q, k, v, check_queries: int) -> float:
     return (num / den) ** 0.5
 
 
+def with_key_block(block: int, q, k, v):
+    """:func:`triton_8bit.attention` with ``block`` keys per block (and per k scale) instead of the shipped size."""
+    shipped = triton_8bit.KEY_BLOCK
+    triton_8bit.KEY_BLOCK = block
+    try:
+        return triton_8bit.attention(q, k, v)
+    finally:
+        triton_8bit.KEY_BLOCK = shipped
+
+
 def measure(case: str, frames: int, layout: TokenLayout, heads: int, dim: int, device, args) -> dict:
     row = {"case": case, "frames": frames}
     gen = torch.Generator(device=device).manual_seed(0)
@@ -90,6 +99,9 @@ def measure(case: str, frames: int, layout: TokenLayout, heads: int, dim: int, d
     else:
         runs = {"sdpa_default": lambda: F.scaled_dot_product_attention(q, k, v)}
     runs["8bit"] = lambda: triton_8bit.attention(q, k, v)
+    for block in args.key_blocks:  # the same kernel on other key blocks: which size the card wants
+        if block != triton_8bit.KEY_BLOCK:
+            runs[f"8bit_key_block{block}"] = lambda block=block: with_key_block(block, q, k, v)
     runs["8bit_quantize"] = lambda: (
         triton_8bit.quantize(q, triton_8bit.QUERY_BLOCK, int8=True),
         triton_8bit.quantize(k, triton_8bit.KEY_BLOCK, int8=True, smooth=True),
@@ -100,7 +112,7 @@ def measure(case: str, frames: int, layout: TokenLayout, heads: int, dim: int, d
             before = torch.cuda.memory_allocated(device)
         seconds = layer_bench.timed(fn, budget_s=args.budget_s, max_reps=args.repeats)
         row[f"{name}_s"] = seconds
-        if name != "8bit_quantize":
+        if not name.endswith("_quantize"):
             row[f"{name}_tflops"] = flops / seconds / 1e12
         if device.type == "cuda":
             row[f"{name}_extra_peak_bytes"] = torch.cuda.max_memory_allocated(device) - before
@@ -125,11 +137,16 @@ def main(argv=None) -> int:
     parser.add_argument("--repeats", type=int, default=5, help="most timed calls per run (median reported)")
     parser.add_argument("--budget-s", type=float, default=2.0, help="timed calls stop after this many seconds")
     parser.add_argument("--check-queries", type=int, default=512, help="queries a head whose error is checked")
+    parser.add_argument("--key-blocks", type=int, nargs="*", default=[64, 128],
+                        help="key block sizes to time the 8-bit kernel at (powers of two ≥ 32; the shipped one is "
+                             "the row 8bit)")
     parser.add_argument("--device", default="cuda")
     parser.add_argument("--tiny", action="store_true", help="a tiny layout of 2 heads (CPU smoke test)")
     args = parser.parse_args(argv)
     if min(args.frames) < 1 or args.repeats < 1 or args.check_queries < 1:
         parser.error("--frames, --repeats and --check-queries must be positive")
+    if any(block < 32 or block & (block - 1) for block in args.key_blocks):
+        parser.error("--key-blocks: each a power of two, at least 32 (8-bit wgmma's reduction)")
     device = torch.device(args.device)
     if device.type == "cuda" and not torch.cuda.is_available():
         parser.error("--device cuda: CUDA is not available here (use --device cpu --tiny under TRITON_INTERPRET=1)")

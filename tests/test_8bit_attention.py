@@ -103,6 +103,18 @@ def _attention_case(batch, heads, queries, keys, dim, dtype, **layout):
     return _relative(out, exact), emulated
 
 
+def _key_block_case(block):
+    """The attention case with ``block`` keys per block (the benchmark's ``--key-blocks``), kernel and emulation
+    alike."""
+    from saf3r_kernels import triton_8bit
+
+    shipped, triton_8bit.KEY_BLOCK = triton_8bit.KEY_BLOCK, block
+    try:
+        return _attention_case(1, 2, 150, 300, 64, torch.float32)
+    finally:
+        triton_8bit.KEY_BLOCK = shipped
+
+
 def _quantize_case(rows, int8=False, smooth=False, per_channel=False, transpose=False):
     """Largest dequantization error of :func:`triton_8bit.quantize` in units of the rounding it allows (half a step:
     of int8 at the block's scale, of e4m3's 3 mantissa bits at the element's own), so at most 1; pad rows zero and the
@@ -247,6 +259,7 @@ def _interpreter_cases():
                       lambda dtype=dtype: _attention_case(1, 2, 150, 90, 64, dtype, key_stride=3), "2x"))
         cases.append((f"attention-frame-views-{tag}",
                       lambda dtype=dtype: _attention_case(3, 2, 70, 70, 64, dtype, frames=True), "2x"))
+    cases.append(("attention-key-block128", lambda: _key_block_case(128), "2x"))
     for rows in (64, 128):
         for name, kw in (("int8-blocks", {"int8": True}), ("int8-smooth", {"int8": True, "smooth": True}),
                          ("e4m3-blocks", {}), ("e4m3-per-channel-transposed", {"per_channel": True,
@@ -326,6 +339,7 @@ def test_bench_runs_on_a_tiny_layout(tmp_path):
     assert [row["case"] for row in runs] == ["stride4", "stride8", "qprobe_every6", "anchor_frame", "own_frame"]
     for row in runs:
         assert row["sdpa_default_s"] > 0 and row["8bit_s"] > 0 and row["8bit_quantize_s"] > 0
+        assert row["8bit_key_block128_s"] > 0 and "8bit_key_block64_s" not in row  # 64 is the shipped size
         for label in ("flat", "peaked"):
             assert 0 < row[f"{label}_rel_err_bf16"] < row[f"{label}_rel_err_8bit"] < 0.1, row
     bad = subprocess.run([sys.executable, script, "--out", str(tmp_path / "none.json"), "--device", "cpu"],
