@@ -146,7 +146,7 @@ def _attention_kernel(
     # 16-byte aligned and moves the tiles with asynchronous copies, pipelined over the key blocks.
     pid = tl.program_id(0).to(tl.int64)
     bh, qb = pid // q_blocks, pid % q_blocks
-    q_len, k_len = q_blocks * BM, k_blocks * BN  # the padded lengths of the e4m3 copies
+    q_len, k_len = q_blocks * BM, k_blocks * BN  # the padded lengths of the 8-bit copies
     rows = qb * BM + tl.arange(0, BM)
     d = tl.arange(0, D)
     q = tl.load(Q + bh * q_len * D + rows[:, None] * D + d[None, :])  # int8; pad rows are zero
@@ -157,7 +157,8 @@ def _attention_kernel(
     for kb in range(0, k_blocks):
         cols = kb * BN + tl.arange(0, BN)
         k = tl.load(K + bh * k_len * D + cols[:, None] * D + d[None, :])
-        s = tl.dot(q, tl.trans(k), out_dtype=tl.int32).to(tl.float32) * (q_scale * tl.load(KScale + bh * k_blocks + kb))
+        k_scale = tl.load(KScale + bh * k_blocks + kb)
+        s = tl.dot(q, tl.trans(k), out_dtype=tl.int32).to(tl.float32) * (q_scale * k_scale)
         s = tl.where((cols < L)[None, :], s, float("-inf"))
         m_new = tl.maximum(m_i, tl.max(s, 1))  # finite: every block has a real key
         alpha = tl.exp2(m_i - m_new)
@@ -186,10 +187,11 @@ def attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor) -> torch.Tensor
         raise ValueError(f"8-bit attention: unsupported inputs q {tuple(q.shape)}, "
                          f"k {tuple(k.shape)}, v {tuple(v.shape)}")
     *batch, m, dim = q.shape
-    length = k.shape[-2]
     device = q.device.type
     dtype = torch.get_autocast_dtype(device) if torch.is_autocast_enabled(device) else q.dtype
-    with torch.autocast(device, enabled=False):  # the interpreter would run parts of the kernels under it
+    # Off for the quantization's reductions (k's mean, v's channel maxima): their dtypes are set here, not by
+    # autocast's op lists, which may give vector_norm an fp32 copy of v.
+    with torch.autocast(device, enabled=False):
         return _attention(q, k, v, dtype).view(*batch, m, dim)
 
 
