@@ -44,7 +44,7 @@ def step_commands(block: str) -> list[tuple[str, list[str]]]:
         found = re.match(r"# (call \w+)", line)
         if found:
             call = found.group(1)
-        if not line.startswith("bash benchmarks/on_device.sh") and "benchmarks/on_device.sh" not in line:
+        if "benchmarks/on_device.sh" not in line:
             continue
         words = shlex.split(line)
         steps = words[words.index("benchmarks/on_device.sh") + 2:]
