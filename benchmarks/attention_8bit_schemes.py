@@ -19,6 +19,8 @@ from pathlib import Path
 import torch
 import torch.nn.functional as F
 
+from saf3r_kernels.oracle import relative_error
+
 SCHEMES = {  # (q·kᵀ as, v as, p as)
     "e4m3_qk+e4m3_pv": ("e4m3", "e4m3", "e4m3"),
     "int8_qk+e4m3_pv": ("int8", "e4m3", "e4m3"),
@@ -59,7 +61,7 @@ def scheme_error(scheme, q, k, v) -> float:
     total = p.sum(-1, keepdim=True)
     if p_as:
         p = e4m3(p * 448) / 448
-    return ((p @ v / total - ref).norm() / ref.norm()).item()
+    return relative_error(p @ v / total, ref)
 
 
 def main(argv=None) -> int:
@@ -83,7 +85,7 @@ def main(argv=None) -> int:
     for label, scale in INPUTS.items():
         bf16 = F.scaled_dot_product_attention(*(x.to(torch.bfloat16) for x in (q * scale, k, v))).double()
         ref = F.scaled_dot_product_attention(q * scale, k, v)
-        errors[label]["bf16_sdpa"] = ((bf16 - ref).norm() / ref.norm()).item()
+        errors[label]["bf16_sdpa"] = relative_error(bf16, ref)
     result = {"shape": {"heads": args.heads, "queries": args.queries, "keys": args.keys, "head_dim": args.head_dim},
               "seed": args.seed, "relative_error": errors}
     args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -20,6 +20,7 @@ import torch
 import torch.nn.functional as F
 
 import interpreter_child
+from saf3r_kernels import oracle
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -78,10 +79,6 @@ def _exact(q, k, v):
     return F.scaled_dot_product_attention(q.double(), k.double(), v.double())
 
 
-def _relative(out, ref):
-    return ((out.double() - ref).norm() / ref.norm()).item()
-
-
 def _attention_case(batch, heads, queries, keys, dim, dtype, **layout):
     """``(kernel's error, emulation's error)`` against float64, for the 2× rule; also fails if the emulation's own
     error exceeds :data:`ERROR_BOUND`, or the output's shape, dtype or layout is not SDPA's."""
@@ -92,7 +89,7 @@ def _attention_case(batch, heads, queries, keys, dim, dtype, **layout):
     if out.shape != q.shape or out.dtype != q.dtype or not out.is_contiguous():
         raise AssertionError(f"output {tuple(out.shape)} {out.dtype}, contiguous {out.is_contiguous()}")
     exact, emulation = _exact(q, k, v), _emulated(q, k, v)
-    emulated = _relative(emulation, exact)
+    emulated = oracle.relative_error(emulation, exact)
     if emulated > ERROR_BOUND:
         raise AssertionError(f"emulated 8-bit error {emulated:.3g} > {ERROR_BOUND}")
     # The kernel is the emulated algorithm: it differs from it by the fp32 rounding of scores and probabilities
@@ -100,7 +97,7 @@ def _attention_case(batch, heads, queries, keys, dim, dtype, **layout):
     apart = (out.double() - emulation).norm().item() / exact.norm().item()
     if apart > 0.25 * emulated + 1e-6:
         raise AssertionError(f"kernel differs from the emulation by {apart:.3g}, 8 bits' error is {emulated:.3g}")
-    return _relative(out, exact), emulated
+    return oracle.relative_error(out, exact), emulated
 
 
 def _key_block_case(block):
@@ -193,7 +190,8 @@ def _attend_case(dim):
         del os.environ["SAF3R_SPARSE_SDPA"]
     kept = slice(spec.offset, None, spec.stride)
     exact = _exact(q, k[:, :, kept], v[:, :, kept])
-    return _relative(out, exact), _relative(_emulated(q, k[:, :, kept], v[:, :, kept]), exact)
+    emulated = _emulated(q, k[:, :, kept], v[:, :, kept])
+    return oracle.relative_error(out, exact), oracle.relative_error(emulated, exact)
 
 
 def _adapter_case(name="da3"):
@@ -244,7 +242,7 @@ def _autocast_case():
         sdpa = F.scaled_dot_product_attention(q, k, v.bfloat16())
     if plain.dtype != torch.float32 or cast.dtype != sdpa.dtype != torch.bfloat16:
         raise AssertionError(f"dtypes: plain {plain.dtype}, under autocast {cast.dtype}, SDPA {sdpa.dtype}")
-    return _relative(cast, plain.bfloat16().double())
+    return oracle.relative_error(cast, plain.bfloat16().double())
 
 
 def _interpreter_cases():
