@@ -45,6 +45,9 @@ sys.path.insert(0, str(ROOT))
 from saf3r_adapters.profiling.latency import CUDA_LAYOUT, CUDA_SHAPE, DINO_FEATURE_DIM  # noqa: E402
 from saf3r_kernels import DinoTopK, KernelContext, TokenLayout, fast, triton_8bit, triton_qk  # noqa: E402
 
+sys.path.insert(0, str(ROOT / "benchmarks"))
+import attention_8bit_bench  # noqa: E402  (the kept-key inputs of the 8-bit paths)
+
 HOPPER = GPUTarget("cuda", 90, 32)
 SHARED_MEMORY_LIMIT = 232_448
 """Bytes of shared memory one block may use on an H100 or H200 (227 KiB, with the opt-in the launcher makes)."""
@@ -122,18 +125,15 @@ def launch_qk_prep(layout: TokenLayout, tables: torch.dtype | None) -> None:
     triton_qk.norm_rope(q, torch.bfloat16, norm, rope)
 
 
+EIGHT_BIT_CASES = {"stride": "stride4", "gathered": "qprobe_every6", "frames": "own_frame"}
+"""Path label → the ``attention_8bit_bench`` case whose kept keys it hands over: a stride-4 key view, gathered keys
+(as q-probe Top-K), each frame over its own tokens."""
+
+
 def launch_8bit(layout: TokenLayout, keys: str) -> None:
     """8-bit attention (``SAF3R_SPARSE_SDPA=8bit``) on the inputs :func:`fast.shared_keys` and :func:`fast.own_frame`
-    hand over: a stride-4 key view (``stride``), gathered keys (``gathered``, as q-probe Top-K), each frame over its
-    own tokens (``frames``)."""
-    q, k, v = qkv(layout)
-    if keys == "stride":
-        triton_8bit.attention(q, k[:, :, 1::4], v[:, :, 1::4])
-    elif keys == "gathered":
-        index = torch.arange(0, layout.num_tokens, 6)
-        triton_8bit.attention(q, k.index_select(2, index), v.index_select(2, index))
-    else:
-        triton_8bit.attention(*(fast._frames(x, layout) for x in (q, k, v)))
+    hand over, built as the 8-bit benchmark builds them (:data:`EIGHT_BIT_CASES`)."""
+    triton_8bit.attention(*attention_8bit_bench.case_inputs(EIGHT_BIT_CASES[keys], *qkv(layout), layout))
 
 
 def launches_at(num_frames: int, grid: tuple[int, int] = GRID, special_before: int = SPECIAL):
@@ -147,7 +147,7 @@ def launches_at(num_frames: int, grid: tuple[int, int] = GRID, special_before: i
     for label, tables in (("qk_prep/fp32_tables", torch.float32), ("qk_prep/bf16_tables", torch.bfloat16),
                           ("qk_prep/no_rope", None)):
         yield label, lambda tables=tables: launch_qk_prep(layout, tables)
-    for keys in ("stride", "gathered", "frames"):
+    for keys in EIGHT_BIT_CASES:
         yield f"sparse_sdpa_8bit/{keys}", lambda keys=keys: launch_8bit(layout, keys)
 
 
