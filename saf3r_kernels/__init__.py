@@ -6,8 +6,13 @@ from .layout import TokenLayout
 from .specs import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelSpec, OwnFrame, QProbeTopK, Skip, Stride,
                     built_from_qk)
 
+TRITON_OLDEST = "3.6"
+"""The oldest Triton the fast kernels are known to compile (``benchmarks/kernel_compile.py``, sm_90) and run with: the
+device's. The ``fast`` extra asks for it (a test holds pyproject.toml to this value); ``saf3r doctor`` flags an older
+one."""
+
 __all__ = [
-    "KINDS", "AnchorFrame", "BroadcastAnchor", "Dense", "DinoTopK", "HeadGroup", "KernelContext", "KernelSpec",
+    "TRITON_OLDEST", "KINDS", "AnchorFrame", "BroadcastAnchor", "Dense", "DinoTopK", "HeadGroup", "KernelContext", "KernelSpec",
     "Kind", "LayerPlan", "OwnFrame", "QProbeTopK", "Skip", "Stride", "TokenLayout", "register_fast",
     "built_from_qk", "register_kind", "run_layer", "spec_from_dict",
 ]

@@ -176,6 +176,29 @@ def test_github_only_upstreams_say_so_with_the_exact_command(monkeypatch, capsys
     assert str(info.value) == f"vggt: upstream package(s) vggt not installed; {advice}"
 
 
+@pytest.mark.parametrize("version, flagged", [("3.5.1", True), ("3.6.0", False), ("3.10.0+git1a2b", False)])
+def test_doctor_flags_a_triton_older_than_the_kernels_compile_with(monkeypatch, capsys, version, flagged):
+    triton = pytest.importorskip("triton")
+    from saf3r_kernels import TRITON_OLDEST
+
+    monkeypatch.setattr(triton, "__version__", version)
+    assert main(["doctor"]) == 0
+    line = next(line for line in capsys.readouterr().out.splitlines() if line.startswith("triton "))
+    assert line == (f"triton {version}: older than {TRITON_OLDEST}, the oldest the fast kernels are known to compile "
+                    f'with; install with: pip install "triton>={TRITON_OLDEST}"' if flagged else f"triton {version}")
+
+
+def test_the_fast_extra_asks_for_the_triton_the_kernels_name():
+    import tomllib
+    from pathlib import Path
+
+    from saf3r_kernels import TRITON_OLDEST
+
+    extras = tomllib.loads((Path(__file__).parents[1] / "pyproject.toml").read_text())["project"][
+        "optional-dependencies"]
+    assert f"triton>={TRITON_OLDEST}" in extras["fast"]
+
+
 def test_a_builtin_stride_profile_says_why_its_sparsity_is_lower_on_few_frames():
     from saf3r_adapters import load_profile
     from saf3r_kernels import TokenLayout

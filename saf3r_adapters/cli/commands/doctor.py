@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import importlib.util
+import re
 
 NAME = "doctor"
 HELP = "check torch, CUDA, triton and the upstream model packages; print install commands for what is missing"
@@ -27,7 +28,12 @@ def run(args) -> int:
     if importlib.util.find_spec("triton") is not None:
         import triton
 
-        print(f"triton {triton.__version__}")
+        from saf3r_kernels import TRITON_OLDEST
+
+        older = _release(triton.__version__) < _release(TRITON_OLDEST)
+        print(f"triton {triton.__version__}" + (f": older than {TRITON_OLDEST}, the oldest the fast kernels are known "
+                                                  f"to compile with; install with: pip install \"triton>={TRITON_OLDEST}\""
+                                                  if older else ""))
     else:
         print("triton: not installed (fast kernels off); install with: pip install \"saf3r[fast]\"")
     registry = get_registry()
@@ -40,3 +46,8 @@ def run(args) -> int:
     for problem in registry.failures:
         print(f"plugin {problem.plugin!r} failed to load: {problem.message}")
     return 0
+
+
+def _release(version: str) -> tuple[int, ...]:
+    # "3.6.0+git1234" -> (3, 6, 0): the numeric release, enough to compare against a ">=" bound
+    return tuple(int(part) for part in re.findall(r"\d+", version.split("+")[0])[:3])
