@@ -6,7 +6,8 @@ Shapes: VGGT's layout at 518×392 (``latency.CUDA_LAYOUT``: 1041 tokens a frame,
 kept keys of a stride-4 and a stride-8 head (strided views, as ``fast.shared_keys`` hands them), of a q-probe Top-K
 head keeping every sixth key (gathered), of the anchor frame, and each frame over its own tokens (``own_frame``).
 Per case: median seconds (CUDA events, after a warm-up) of torch's SDPA (its default backend, cuDNN on Hopper, and
-flash), of :func:`triton_8bit.attention` whole (also at the other ``--key-blocks``) and of its quantization alone, and
+flash), of :func:`triton_8bit.attention` whole (also at the other ``--key-blocks``, and with the conversion
+instruction for its scores, ``8bit_cvt``) and of its quantization alone, and
 the attention FLOPs' rate; and the relative error ``‖O − O_ref‖ / ‖O_ref‖`` of bf16 SDPA and of 8-bit against float64
 on the first ``--check-queries`` queries of every head, for unit-normal q, k, v (``flat``: scores of standard
 deviation 1) and with q scaled by 4 (``peaked``). Usage, from the repo root on the GPU machine::
@@ -69,14 +70,15 @@ def reference_error(out, q, k, v, check_queries: int) -> float:
     return (num / den) ** 0.5
 
 
-def with_key_block(block: int, q, k, v):
-    """:func:`triton_8bit.attention` with ``block`` keys per block (and per k scale) instead of the shipped size."""
-    shipped = triton_8bit.KEY_BLOCK
-    triton_8bit.KEY_BLOCK = block
+def with_setting(name: str, value, q, k, v):
+    """:func:`triton_8bit.attention` with the module's setting ``name`` (``KEY_BLOCK``, ``SCORE_CONVERSION``) at
+    ``value`` instead of the shipped one."""
+    shipped = getattr(triton_8bit, name)
+    setattr(triton_8bit, name, value)
     try:
         return triton_8bit.attention(q, k, v)
     finally:
-        triton_8bit.KEY_BLOCK = shipped
+        setattr(triton_8bit, name, shipped)
 
 
 def measure(case: str, frames: int, layout: TokenLayout, heads: int, dim: int, device, args) -> dict:
@@ -101,7 +103,10 @@ def measure(case: str, frames: int, layout: TokenLayout, heads: int, dim: int, d
     runs["8bit"] = lambda: triton_8bit.attention(q, k, v)
     for block in args.key_blocks:  # the same kernel on other key blocks: which size the card wants
         if block != triton_8bit.KEY_BLOCK:
-            runs[f"8bit_key_block{block}"] = lambda block=block: with_key_block(block, q, k, v)
+            runs[f"8bit_key_block{block}"] = lambda block=block: with_setting("KEY_BLOCK", block, q, k, v)
+    for conversion in triton_8bit.SCORE_CONVERSIONS:  # the same scores: which pipe the card wants them on
+        if conversion != triton_8bit.SCORE_CONVERSION:
+            runs[f"8bit_{conversion}"] = lambda c=conversion: with_setting("SCORE_CONVERSION", c, q, k, v)
     runs["8bit_quantize"] = lambda: (
         triton_8bit.quantize(q, triton_8bit.QUERY_BLOCK, int8=True),
         triton_8bit.quantize(k, triton_8bit.KEY_BLOCK, int8=True, smooth=True),
@@ -156,7 +161,8 @@ def main(argv=None) -> int:
     base_layout, (heads, dim) = (TINY_LAYOUT, TINY_SHAPE) if args.tiny else (CUDA_LAYOUT, CUDA_SHAPE)
     result = {**card(device), "layout": {"grid": base_layout.grid, "special_before": base_layout.special_before,
                                          "heads": heads, "head_dim": dim, "dtype": "bfloat16"},
-              "query_block": triton_8bit.QUERY_BLOCK, "key_block": triton_8bit.KEY_BLOCK, "runs": []}
+              "query_block": triton_8bit.QUERY_BLOCK, "key_block": triton_8bit.KEY_BLOCK,
+              "score_conversion": triton_8bit.SCORE_CONVERSION, "runs": []}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
     for frames in args.frames:

@@ -32,6 +32,12 @@ QUERY_BLOCK, KEY_BLOCK = 128, 64
 """Rows of q, and of k, that share one scale: the attention's query block and key block."""
 HEAD_DIMS = (32, 64, 128, 256)
 """Head dims the kernel takes (a power of two, at least 8-bit ``wgmma``'s reduction of 32)."""
+SCORE_CONVERSIONS = ("magic", "cvt")
+SCORE_CONVERSION = "magic"
+"""How the attention turns its int32 q·kᵀ into fp32 scores, the same values either way (:func:`_int_to_float`):
+``magic`` (shipped) on the integer and FMA pipes, ``cvt`` with the conversion instruction. Why: at head dim 64 a
+score costs the tensor cores about what its exponential costs the special-function units (docs/design.md), and a
+conversion a score would be a second such op; the benchmark times both."""
 
 
 def runs_on(x: torch.Tensor) -> bool:
@@ -53,6 +59,16 @@ def _round_mantissa(x, DROP: tl.constexpr):
     bits = x.to(tl.int32, bitcast=True)
     bits = (bits + ((1 << (DROP - 1)) - 1) + ((bits >> DROP) & 1)) & -(1 << DROP)
     return bits.to(tl.float32, bitcast=True)
+
+
+@triton.jit
+def _int_to_float(x, MAGIC: tl.constexpr):
+    """int32 ``x`` as fp32: with ``MAGIC``, ``bits(x + 0x4B400000) − 1.5·2²³`` (exact for |x| < 2²², which holds for
+    every q·kᵀ of int8 rows of :data:`HEAD_DIMS`: 256 · 127² < 2²²), an integer add and a float subtract; else the
+    conversion instruction (``I2FP``), one a score on a conversion pipe beside the exponential's."""
+    if MAGIC:
+        return (x + 0x4B400000).to(tl.float32, bitcast=True) - 12582912.0
+    return x.to(tl.float32)
 
 
 @triton.jit
@@ -140,7 +156,7 @@ def quantize(x: torch.Tensor, rows: int, *, int8: bool = False, smooth: bool = F
 def _attention_kernel(
     Q, QScale, K, KScale, VT, VScale, Out,
     M, L, q_blocks, k_blocks,
-    D: tl.constexpr, BM: tl.constexpr, BN: tl.constexpr, INTERPRET: tl.constexpr,
+    D: tl.constexpr, BM: tl.constexpr, BN: tl.constexpr, EXACT_CVT: tl.constexpr, INTERPRET: tl.constexpr,
 ):
     # Addresses from block counts times constexprs, not from stride arguments: Triton then knows every row start is
     # 16-byte aligned and moves the tiles with asynchronous copies, pipelined over the key blocks.
@@ -158,7 +174,7 @@ def _attention_kernel(
         cols = kb * BN + tl.arange(0, BN)
         k = tl.load(K + bh * k_len * D + cols[:, None] * D + d[None, :])
         k_scale = tl.load(KScale + bh * k_blocks + kb)
-        s = tl.dot(q, tl.trans(k), out_dtype=tl.int32).to(tl.float32) * (q_scale * k_scale)
+        s = _int_to_float(tl.dot(q, tl.trans(k), out_dtype=tl.int32), EXACT_CVT) * (q_scale * k_scale)
         s = tl.where((cols < L)[None, :], s, float("-inf"))
         m_new = tl.maximum(m_i, tl.max(s, 1))  # finite: every block has a real key
         alpha = tl.exp2(m_i - m_new)
@@ -205,6 +221,6 @@ def _attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, dtype: torch.d
     out = torch.empty(n, m, dim, dtype=dtype, device=q.device)
     _attention_kernel[(n * q_blocks,)](
         q8, q_scale, k8, k_scale, v8, v_scale, out, m, length, q_blocks, k_blocks,
-        D=dim, BM=QUERY_BLOCK, BN=KEY_BLOCK, INTERPRET=_INTERPRET,
+        D=dim, BM=QUERY_BLOCK, BN=KEY_BLOCK, EXACT_CVT=SCORE_CONVERSION == "magic", INTERPRET=_INTERPRET,
         **({} if _INTERPRET else {"num_warps": 8, "num_stages": 3}))
     return out

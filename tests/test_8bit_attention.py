@@ -173,6 +173,48 @@ def _cast_case():
     return float((y.float() != x.clamp(-448, 448).to(torch.float8_e4m3fn).float()).sum())
 
 
+def _score_conversion_case():
+    """Mismatched bits between :func:`triton_8bit._int_to_float` (the magic add and the conversion instruction alike)
+    and torch's int32 → fp32 over the range of int8 q·kᵀ at head dim 256 (±256 · 127²), ends included."""
+    import triton
+    import triton.language as tl
+    from saf3r_kernels import triton_8bit
+
+    globals()["triton_8bit"] = triton_8bit  # the interpreter runs a kernel with its module's globals, not closures
+
+    @triton.jit
+    def convert(x_ptr, y_ptr, N: tl.constexpr, MAGIC: tl.constexpr):
+        offs = tl.arange(0, N)
+        tl.store(y_ptr + offs, triton_8bit._int_to_float(tl.load(x_ptr + offs), MAGIC))
+
+    bound = 256 * 127 ** 2
+    gen = torch.Generator().manual_seed(3)
+    x = torch.cat([torch.randint(-bound, bound + 1, (8186,), generator=gen, dtype=torch.int32),
+                   torch.tensor([-bound, bound, 0, -1, 1, 2 ** 21], dtype=torch.int32)])
+    mismatches = 0
+    for magic in (True, False):
+        y = torch.empty(8192, dtype=torch.float32)
+        convert[(1,)](x, y, 8192, magic)
+        mismatches += int((y.view(torch.int32) != x.float().view(torch.int32)).sum())
+    return float(mismatches)
+
+
+def _conversion_choice_case():
+    """Largest difference between the attention's outputs with ``SCORE_CONVERSION`` ``magic`` and ``cvt`` (the
+    benchmark times both): the same scores, so the same outputs."""
+    from saf3r_kernels import triton_8bit
+
+    q, k, v = _inputs(1, 2, 150, 300, 64, torch.float32)
+    outputs = {}
+    for choice in triton_8bit.SCORE_CONVERSIONS:
+        shipped, triton_8bit.SCORE_CONVERSION = triton_8bit.SCORE_CONVERSION, choice
+        try:
+            outputs[choice] = triton_8bit.attention(q, k, v)
+        finally:
+            triton_8bit.SCORE_CONVERSION = shipped
+    return float((outputs["magic"] - outputs["cvt"]).abs().max())
+
+
 def _attend_case(dim):
     """``fast.shared_keys`` on a stride head's kept keys under ``SAF3R_SPARSE_SDPA=8bit``: the 2× rule against the
     emulation, so the choice reaches the kernel."""
@@ -264,6 +306,8 @@ def _interpreter_cases():
                                                                                "transpose": True})):
             cases.append((f"quantize-{rows}-{name}", lambda rows=rows, kw=kw: _quantize_case(rows, **kw), 1.0))
     cases.append(("cast-rounds-as-torch", _cast_case, 0.0))
+    cases.append(("score-conversion-exact", _score_conversion_case, 0.0))
+    cases.append(("score-conversion-choice-same-output", _conversion_choice_case, 0.0))
     cases.append(("attend-stride-head-8bit", lambda: _attend_case(64), "2x"))
     cases.append(("adapter-da3-stride2-8bit", _adapter_case, 0.03))
     cases.append(("autocast-output-dtype", _autocast_case, 1e-6))
@@ -338,6 +382,7 @@ def test_bench_runs_on_a_tiny_layout(tmp_path):
     for row in runs:
         assert row["sdpa_default_s"] > 0 and row["8bit_s"] > 0 and row["8bit_quantize_s"] > 0
         assert row["8bit_key_block128_s"] > 0 and "8bit_key_block64_s" not in row  # 64 is the shipped size
+        assert row["8bit_cvt_s"] > 0 and "8bit_magic_s" not in row  # magic is the shipped conversion
         for label in ("flat", "peaked"):
             assert 0 < row[f"{label}_rel_err_bf16"] < row[f"{label}_rel_err_8bit"] < 0.1, row
     bad = subprocess.run([sys.executable, script, "--out", str(tmp_path / "none.json"), "--device", "cpu"],
