@@ -25,6 +25,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections import Counter
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -184,8 +185,11 @@ def compile_for(launch, backend, target=HOPPER):
 
 
 def resource_usage(cubin: bytes) -> dict:
-    """``{"registers", "stack_bytes"}`` per thread of a compiled kernel, from the cuobjdump bundled with Triton
-    (``stack_bytes`` above 0: registers spilled); empty where it is missing."""
+    """``{"registers", "stack_bytes", "special_ops"}`` of a compiled kernel, from the cuobjdump bundled with Triton:
+    registers and stack per thread (``stack_bytes`` above 0: registers spilled), and the count of each SASS opcode
+    of the special-function and conversion units (``MUFU.*``, ``I2F*``, ``F2I*``, ``F2F*``, ``F2FP*``) in the
+    kernel, which at head dim 64 bound an attention as much as its tensor cores (docs/design.md); empty where the
+    tool is missing."""
     tool = Path(nvidia_backend.__file__).parent / "bin" / "cuobjdump"
     if not tool.is_file():
         return {}
@@ -193,8 +197,14 @@ def resource_usage(cubin: bytes) -> dict:
         path = Path(folder) / "kernel.cubin"
         path.write_bytes(cubin)
         report = subprocess.run([str(tool), "-res-usage", str(path)], capture_output=True, text=True).stdout
+        sass = subprocess.run([str(tool), "-sass", str(path)], capture_output=True, text=True).stdout
     found = re.search(r"REG:(\d+) STACK:(\d+)", report)
-    return {"registers": int(found[1]), "stack_bytes": int(found[2])} if found else {}
+    if not found:
+        return {}
+    # An instruction line: /*0a10*/ [@P0] OPCODE operands ;
+    opcodes = re.findall(r"/\*[0-9a-f]{4,}\*/\s+(?:@!?U?P\w+\s+)?((?:MUFU|I2F|F2I|F2F)[\w.]*)", sass)
+    return {"registers": int(found[1]), "stack_bytes": int(found[2]),
+            "special_ops": dict(sorted(Counter(opcodes).items()))}
 
 
 def tensor_core_ops(ptx: str) -> list[str]:

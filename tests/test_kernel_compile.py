@@ -56,6 +56,9 @@ def test_every_launch_compiles_for_hopper_once_for_every_frame_count(tmp_path):
     assert all(op.startswith("wgmma.mma_async") for op in ops), ops
     # each op ends in its accumulator's and its two inputs' types
     assert sorted(op.split(".")[-3:] for op in ops) == [["f32", "e4m3", "e4m3"], ["s32", "s8", "s8"]], ops
+    # its int32 scores become fp32 by the magic add, not a conversion a score beside the exponential's MUFU.EX2
+    special = rows[0]["special_ops"]
+    assert special.get("MUFU.EX2", 0) >= 32 and not any(op.startswith("I2FP") for op in special), special
     for row in result["kernels"]:
         assert row["frames"] == [2, 3, 4, 16], row
         assert 0 <= row["shared_bytes"] <= result["shared_memory_limit"], row
