@@ -20,7 +20,8 @@ SPARSE_SDPA_CHOICES = ("default", "flash", "per_head", "8bit")
 choice, one call per head (each head's math is the same as in one call; one head's output more is alive), on
 views laid out for ``TORCH_CUDNN_SDPA_AVOID_RECOMPILE=1`` (:func:`one_head`). ``8bit``: q·kᵀ in INT8, p·v in FP8,
 softmax and accumulation in fp32 (:func:`triton_8bit.attention`) where it runs (CUDA; a head dim of 32, 64, 128
-or 256), else ``default``; opt-in until the device shows where it pays."""
+or 256), else ``default``; opt-in: on an H200 it runs at 0.85× of ``default``'s cuDNN at the kept-key shapes
+of 500 frames, with 17–25× bf16's error (docs/design.md)."""
 
 
 def sparse_sdpa_choice() -> str:

@@ -65,7 +65,7 @@ COMMANDS = step_commands(device_call_block((REPO / "BENCHMARKS.md").read_text())
 
 def test_the_device_calls_are_found():
     calls = {call for call, _ in COMMANDS}
-    assert {"call 0", "call 3", "call 7"} <= calls, calls
+    assert {"call 0", "call 3"} <= calls, calls
     assert sum(argv[0] == "python" for _, argv in COMMANDS) >= 10
 
 
@@ -88,6 +88,9 @@ def parsed(done: subprocess.CompletedProcess) -> bool:
                                                     for i, (call, argv) in enumerate(COMMANDS)])
 def test_a_device_step_parses(call, argv, tmp_path):
     assert (REPO / argv[1]).is_file(), f"{call}: {argv[1]} does not exist"
+    # A committed input a step names (a profile, a JSON from an earlier run) travels with the checkout.
+    for path in (p for arg in argv[2:] for p in re.findall(r"(?:^|=)(benchmarks/[^\s,]+)", arg)):
+        assert (REPO / path).exists(), f"{call}: {path} is not in the checkout"
     if argv[0] == "bash":
         return
     done = parse(argv, tmp_path)

@@ -255,6 +255,27 @@ def test_the_search_estimate_matches_run_4s_measured_rate():
     assert HeadSearch(24, 16, 64, 0.85, latency=table).scoring_estimate() is None
 
 
+RUN5 = Path(__file__).resolve().parents[1] / "benchmarks" / "results" / "h200-2026-12-21-run5"
+
+
+def test_the_time_budget_estimate_matches_run_5s_completed_search():
+    # Run 5 (H200, 2026-12-21) ran the whole 10 x 128-frame search on random-init VGGT under the time budget, the
+    # GPU default, with the shipped H200 table. The estimate this code makes is the one that run printed and kept,
+    # and it is within 10 % of the attention work the run measured (the dense reference and every candidate's
+    # scoring, summed over its 10 scenes x 24 layers).
+    search = Profile.load(RUN5 / "profile_bench_profile.yaml").search
+    assert search["budget"] == "time" and search["layout"]["grid"] == [37, 37]
+    table = LatencyTable.load(latency_module.SHIPPED_DIR / "latency-nvidia-h200.json")
+    layout = layout_from_dict(search["layout"])
+    estimate = HeadSearch(24, 16, 64, 0.85, budget="time", latency=table, layout=layout).scoring_estimate()
+    assert estimate == search["timing"]["estimate"]
+    layer_scenes = 24 * search["calibration"]["num_scenes"]
+    measured = (search["dense_attention_s"] + search["timing"]["scoring_s"]) / layer_scenes
+    assert estimate["layer_scene_s"] == pytest.approx(measured, rel=0.10)
+    # The chosen profile ran faster than its baseline on the card, as issue 10 item 3 asks.
+    assert search["cost"]["measured"]["profile"] <= search["cost"]["measured"]["baseline"]
+
+
 def test_a_later_qk_index_owner_scores_fewer_heads_in_the_estimate(cpu_table):
     layout = TokenLayout(8, (6, 6), special_before=2)
     first = HeadSearch(4, 4, 64, 0.75, budget="flops", latency=cpu_table, layout=layout)
