@@ -20,6 +20,13 @@ fi
 pack() {  # R into OUT/results.tgz, replaced whole (a cut-off pack leaves the last complete one)
     tar czf "$out/.results.tgz.part" -C "$R" . && mv -f "$out/.results.tgz.part" "$out/results.tgz"
 }
+# What the call's reply shows of a step's output (on_device.log keeps all of it). A progress bar's carriage returns
+# become line ends, so that what a bar's redraws overwrote shows (the profiler's per-scene lines: run 5 lost them);
+# the bars, blank lines and lines indented by up to 16 spaces (JSON dumps) are left out.
+shown() {
+    tr '\r' '\n' | grep --line-buffered -v -E '[0-9?]+/[0-9?]+ \[|it/s\]|layer/s\]|^ *$|^ {1,16}[^ ]' \
+        | sed -u -E 's/^ +//'
+}
 total=${ON_DEVICE_TOTAL_S:-570}  # under the call's limit (600 s), so that the tarball is always made
 step_limit=${ON_DEVICE_STEP_S:-580}
 for step in "$@"; do
@@ -30,7 +37,7 @@ for step in "$@"; do
         echo "on_device: exit status skipped (no time left)" | tee -a "$R/on_device.log"
         continue
     fi
-    timeout "$limit" bash -c "$step" 2>&1 | tee -a "$R/on_device.log" | grep -v '^ \|it/s\]\|layer/s\]'
+    timeout "$limit" bash -c "$step" 2>&1 | tee -a "$R/on_device.log" | shown
     echo "on_device: exit status ${PIPESTATUS[0]}" | tee -a "$R/on_device.log"
     pack  # after every step: a call cut off later (its limit, the machine taken back) still returns this much
 done

@@ -3,6 +3,7 @@ total time are skipped, and all that the steps wrote comes back as one tarball, 
 import os
 import signal
 import subprocess
+import sys
 import tarfile
 import time
 from pathlib import Path
@@ -29,6 +30,27 @@ def test_steps_run_in_order_and_come_back_in_one_tarball(tmp_path):
                                       'mkdir -p $R/sub && echo two > $R/sub/b.json'], ON_DEVICE_STEP_S="2")
     assert statuses == ["0", "3", "124", "0"]
     assert {"a.json", "sub/b.json", "on_device.log", "card_and_commit.txt"} <= names
+
+
+def test_the_reply_shows_what_a_progress_bar_overwrote_and_leaves_out_bars_and_dumps(tmp_path):
+    # A tqdm bar redraws with carriage returns and writes its notes between redraws: the notes show, one a line;
+    # the bars and an indented JSON dump do not. on_device.log keeps everything.
+    bar = "scan:  10%|#         | 1/10 [00:01<00:09,  1.0layer/s]"
+    script = tmp_path / "bar.py"
+    script.write_text("import json, sys\n"
+                      f"sys.stdout.write({bar!r} + '\\r' + ' ' * 60 + '\\rscene0: 1.5 s\\n' + {bar!r} + '\\r')\n"
+                      "print(json.dumps({'rate': 1}, indent=2))\n"
+                      "print('done')\n")
+    step = f"{sys.executable} {script}"
+    out, scratch = tmp_path / "out", tmp_path / "scratch"
+    env = {**os.environ, "ON_DEVICE_SCRATCH": str(scratch), "ON_DEVICE_INSTALL": "0"}
+    proc = subprocess.run(["bash", str(ROOT / "benchmarks" / "on_device.sh"), str(out), step], cwd=ROOT, env=env,
+                          capture_output=True, text=True, timeout=60)
+    shown = proc.stdout.splitlines()
+    assert "scene0: 1.5 s" in shown and "done" in shown, proc.stdout
+    assert not any("layer/s" in line or "rate" in line for line in shown), proc.stdout
+    log = (scratch / "on_device.log").read_text()
+    assert "1.0layer/s" in log and '"rate": 1' in log
 
 
 def test_steps_past_the_total_time_are_skipped_and_the_tarball_is_still_made(tmp_path):
