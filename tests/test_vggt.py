@@ -81,3 +81,18 @@ def test_the_registry_resolves_vggt_models_to_this_adapter():
     model = VGGTAdapter().tiny()
     assert saf3r.get_registry().resolve(model).name == "vggt"
     assert not VGGTAdapter().matches(torch.nn.Linear(2, 2))
+
+
+def test_the_profile_run_5_made_patches_vggt_1b_and_comes_off_exactly():
+    # BENCHMARKS.md's call 3 checks this committed profile end to end on the device without searching again; it
+    # must keep fitting the full-size architecture as the code changes.
+    from pathlib import Path
+    path = (Path(__file__).resolve().parents[1] / "benchmarks" / "results" / "h200-2026-12-21-run5"
+            / "profile_bench_profile.yaml")
+    model = VGGTAdapter().build("vggt", "random", device="meta")
+    forwards = [site.module.forward for site in VGGTAdapter().global_sites(model)]
+    handle = saf3r.patch(model, path)
+    assert handle.active and len(forwards) == 24
+    assert [site.module.forward for site in VGGTAdapter().global_sites(model)] != forwards
+    handle.remove()
+    assert [site.module.forward for site in VGGTAdapter().global_sites(model)] == forwards
