@@ -217,6 +217,34 @@ def test_lean_path_keeps_the_outputs_and_comes_off(name):
             assert torch.equal(lean[key], value), key
 
 
+@pytest.mark.parametrize("name", ADAPTERS)
+def test_the_profiler_runs_on_the_lean_path_and_makes_the_same_profile(name, monkeypatch):
+    # profile_model holds none of the outputs the lean path drops; with or without it the q/k/v scored, and so the
+    # profile, are the same, and the model comes back as it was.
+    adapter = adapter_or_skip(name)
+    model, args, kwargs = tiny_and_inputs(adapter)
+    probe = adapter.lean_path(model)
+    if probe is None:
+        pytest.skip(f"{name} has no lean path")
+    probe.remove()
+    entered = []
+    lean_path = type(adapter).lean_path
+    monkeypatch.setattr(type(adapter), "lean_path", lambda self, m, dtype=None: entered.append(m) or
+                        lean_path(self, m, dtype))
+    forwards = {path: dict(vars(module)) for path, module in model.named_modules()}
+    scene = [(args, kwargs)]
+    lean = saf3r.profile_model(model, scene, sparsity=0.5, adapter=adapter, progress=False)
+    assert entered == [model] and lean.search["timing"]["lean_path"] is True
+    assert {path: dict(vars(module)) for path, module in model.named_modules()} == forwards
+    plain = saf3r.profile_model(model, scene, sparsity=0.5, adapter=adapter, progress=False, lean_path=False)
+    assert len(entered) == 1 and plain.search["timing"]["lean_path"] is False
+    assert lean.layers == plain.layers and lean.search["nmse"] == plain.search["nmse"]
+    # A model already on its lean path is profiled as it is.
+    with lean_path(adapter, model):
+        again = saf3r.profile_model(model, scene, sparsity=0.5, adapter=adapter, progress=False)
+    assert again.search["timing"]["lean_path"] is False and again.layers == lean.layers
+
+
 # ---- HubAdapter ------------------------------------------------------------------------------------------------------
 @pytest.mark.parametrize("name", ADAPTERS)
 def test_hub_adapters_read_their_resolution_from_their_io_module(name):

@@ -657,7 +657,7 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
                   autocast_dtype: torch.dtype | None = None, description: str | None = None,
                   chunk_bytes: int = CHUNK_BYTES, time_candidates: bool = False, budget: str = AUTO_BUDGET,
                   latency: LatencyTable | None = None, qk_index_owner: tuple[int, int] = (0, 0),
-                  measure_time: bool | None = None) -> Profile:
+                  measure_time: bool | None = None, lean_path: bool = True) -> Profile:
     """Profile the global-attention heads of ``model`` on calibration scenes.
 
     Args:
@@ -682,6 +682,11 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
             flops elsewhere); the one used is ``profile.search["budget"]``.
         chunk_bytes, time_candidates, latency, qk_index_owner: see :class:`HeadSearch`. Without ``latency`` the
             model's device's table is looked up (:func:`search_budget`).
+        lean_path: run the forwards on the adapter's memory-lean path where it has one (:meth:`Adapter.lean_path`),
+            since the profile reads none of the outputs it saves holding: for VGGT-1B at 128 frames of 518×518 the
+            20 aggregator outputs no head reads, 28.8 GB in fp32; the q/k/v scored are the same (VGGT: bitwise;
+            DA3: up to the last bits its chunked MLPs can change). Skipped where the model already runs one;
+            ``search["timing"]["lean_path"]`` says whether it ran.
     Returns:
         A :class:`Profile` whose heads use the chosen kernels; ``profile.search`` records the calibration set, the
         target and achieved sparsity, the metric, the per-head NMSE of the chosen and baseline kernels (and of every
@@ -719,6 +724,7 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
     was_training = model.training
     model.eval()
     handle = PatchHandle(model, adapter, dense, backend, attend_factory=attend_factory)
+    lean = _lean_path(adapter, model) if lean_path else None
     try:
         for i, scene in enumerate(calibration):
             name, args, kwargs = scene_call(scene, i, device)
@@ -731,6 +737,8 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
             del args, kwargs  # the scene's inputs are not kept past its forward
             bar.note(clock.scene_done(name))
     finally:
+        if lean is not None:
+            lean.remove()
         handle.remove()
         bar.close()
         model.train(was_training)
@@ -739,10 +747,19 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
     description = description or getattr(calibration, "description", None) or f"{len(names)} scene(s)"
     record = {"description": description, "num_scenes": len(names), "scenes": names}
     profile = search.to_profile(adapter.name, adapter.model_identity(model), record, made_by="saf3r.profile_model",
-                                timing=clock.record())
+                                timing={**clock.record(), "lean_path": lean is not None})
     if (budget == "time") if measure_time is None else measure_time:
         search.measure(profile)
     return profile
+
+
+def _lean_path(adapter: Adapter, model: nn.Module):
+    """The adapter's lean-path handle on ``model``, or None where it has none or the model already runs one (or
+    has the methods it replaces replaced): the profile is the same either way, only the memory differs."""
+    try:
+        return adapter.lean_path(model)
+    except Saf3rError:
+        return None
 
 
 def scene_call(scene, index: int, device) -> tuple[str, tuple, dict]:
