@@ -1,5 +1,7 @@
 """The VGGT adapter on the real upstream classes (facebookresearch/vggt): a tiny random-init VGGT on CPU, and
 VGGT-1B's architecture on the meta device. (The adapter contract runs in test_contract.py.)"""
+from pathlib import Path
+
 import pytest
 import torch
 
@@ -86,7 +88,6 @@ def test_the_registry_resolves_vggt_models_to_this_adapter():
 def test_the_profile_run_5_made_patches_vggt_1b_and_comes_off_exactly():
     # BENCHMARKS.md's call 3 checks this committed profile end to end on the device without searching again; it
     # must keep fitting the full-size architecture as the code changes.
-    from pathlib import Path
     path = (Path(__file__).resolve().parents[1] / "benchmarks" / "results" / "h200-2026-12-21-run5"
             / "profile_bench_profile.yaml")
     model = VGGTAdapter().build("vggt", "random", device="meta")
