@@ -1,6 +1,7 @@
 """Run time of the offline head profiler (``saf3r profile``) on one GPU, for a VGGT-size model at 128 frames.
 
-Target (issue 3): 10 calibration scenes × 128 frames in under 15 minutes on one H100.
+Target (issue 10 item 1, first set by issue 3): 10 calibration scenes × 128 frames in under 15 minutes on one H100.
+Run 5 (H200; BENCHMARKS.md) measured the model mode at 160.8 s.
 
 Two modes:
 
