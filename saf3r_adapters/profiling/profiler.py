@@ -682,11 +682,9 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
             flops elsewhere); the one used is ``profile.search["budget"]``.
         chunk_bytes, time_candidates, latency, qk_index_owner: see :class:`HeadSearch`. Without ``latency`` the
             model's device's table is looked up (:func:`search_budget`).
-        lean_path: run the forwards on the adapter's memory-lean path where it has one (:meth:`Adapter.lean_path`):
-            the search reads no output, and the lean path does not hold what the heads do not read (VGGT-1B at 128
-            frames of 518×518: 20 aggregator outputs, 28.8 GB in fp32). The q/k/v scored are the same (VGGT:
-            bitwise; DA3: up to the last bits its chunked MLPs can change). Skipped where the model already runs
-            one; ``search["timing"]["lean_path"]`` says whether it ran.
+        lean_path: run the forwards on the adapter's memory-lean path where it has one (:meth:`Adapter.lean_path`;
+            why and what it saves: docs/design.md, "Head profiling"). Skipped where the model already runs one;
+            ``search["timing"]["lean_path"]`` says whether it ran.
     Returns:
         A :class:`Profile` whose heads use the chosen kernels; ``profile.search`` records the calibration set, the
         target and achieved sparsity, the metric, the per-head NMSE of the chosen and baseline kernels (and of every
@@ -726,7 +724,8 @@ def profile_model(model: nn.Module, calibration: Iterable, sparsity: float = 0.8
     handle = PatchHandle(model, adapter, dense, backend, attend_factory=attend_factory)
     lean = None
     try:
-        lean = _lean_path(adapter, model) if lean_path else None
+        if lean_path:
+            lean = _lean_path(adapter, model)
         for i, scene in enumerate(calibration):
             name, args, kwargs = scene_call(scene, i, device)
             names.append(name)
