@@ -1,12 +1,16 @@
 """Where the tests find data kept outside the repository: ``$SAF3R_TEST_DATA``, else ``../shared`` beside the
 checkout (photos in ``data/kitchen``, the original SAF3R profiles in ``reference/seed-profiles``, upstream sources
-in ``upstream``). Tests that need a missing folder skip and name it."""
+in ``upstream``). Tests that need a missing folder skip and name it. Also where the device runs committed under
+``benchmarks/results`` are, for the tests that check code against what a run measured."""
 import os
 from pathlib import Path
 
 SHARED = Path(os.environ.get("SAF3R_TEST_DATA") or Path(__file__).resolve().parents[1].parent / "shared")
 KITCHEN = SHARED / "data" / "kitchen"
 SEED_PROFILES = SHARED / "reference" / "seed-profiles"
+RESULTS = Path(__file__).resolve().parents[1] / "benchmarks" / "results"
+RUN4 = RESULTS / "h200-2026-12-16-run4"
+RUN5 = RESULTS / "h200-2026-12-21-run5"
 
 
 def kitchen_photos(folder: Path, count: int) -> Path:

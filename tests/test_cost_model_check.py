@@ -11,9 +11,9 @@ import pytest
 import shared_data
 
 ROOT = Path(__file__).resolve().parents[1]
-RESULTS = ROOT / "benchmarks" / "results"
-RUNS = [RESULTS / "h200-2026-12-16-run1" / "e2e_vggt.json", RESULTS / "h200-2026-12-16-run4" / "e2e_da3.json",
-        RESULTS / "h200-2026-12-16-run4" / "e2e_pi3.json"]
+RESULTS = shared_data.RESULTS
+RUNS = [RESULTS / "h200-2026-12-16-run1" / "e2e_vggt.json", shared_data.RUN4 / "e2e_da3.json",
+        shared_data.RUN4 / "e2e_pi3.json"]
 
 
 def check(*args):

@@ -17,6 +17,7 @@ from saf3r_adapters.profiling.profiler import HeadSearch, layout_from_dict, prof
 from saf3r_adapters.profiling.synthetic import planted_scene
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride,
                            TokenLayout)
+from shared_data import RUN4, RUN5
 
 # One spec of every variant the default candidates use, so that a table of these prices every candidate.
 EVERY_VARIANT = [Stride(4), Stride(64), QProbeTopK(stride=8), DinoTopK(topk=4, source="qk"),
@@ -217,9 +218,6 @@ def test_shipped_tables_load_and_price_every_default_candidate(path):
         assert 0 < ratio < table.time_ratio(Dense(), layout, table.head_dim) * 5, spec.label
 
 
-RUN4 = Path(__file__).resolve().parents[1] / "benchmarks" / "results" / "h200-2026-12-16-run4"
-
-
 def run4_rate() -> float:
     """The steady seconds per layer and scene of run 4's profiler run (H200, FLOP budget, the default then): the
     progress bar's last rate in its committed log."""
@@ -253,9 +251,6 @@ def test_the_search_estimate_matches_run_4s_measured_rate():
     # No table, or no layout yet: no estimate.
     assert HeadSearch(24, 16, 64, 0.85, layout=layout).scoring_estimate() is None
     assert HeadSearch(24, 16, 64, 0.85, latency=table).scoring_estimate() is None
-
-
-RUN5 = Path(__file__).resolve().parents[1] / "benchmarks" / "results" / "h200-2026-12-21-run5"
 
 
 def test_the_time_budget_estimate_matches_run_5s_completed_search():

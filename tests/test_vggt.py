@@ -1,7 +1,5 @@
 """The VGGT adapter on the real upstream classes (facebookresearch/vggt): a tiny random-init VGGT on CPU, and
 VGGT-1B's architecture on the meta device. (The adapter contract runs in test_contract.py.)"""
-from pathlib import Path
-
 import pytest
 import torch
 
@@ -12,6 +10,7 @@ pytest.importorskip("vggt", reason=f"upstream VGGT is not installed: {VGGTAdapte
 import saf3r_adapters as saf3r  # noqa: E402
 from saf3r_adapters import Anchor, Saf3rError  # noqa: E402
 from saf3r_adapters.testing import assert_outputs_equal  # noqa: E402
+from shared_data import RUN5  # noqa: E402
 from upstream_checks import UpstreamModelChecks  # noqa: E402
 
 pytestmark = pytest.mark.filterwarnings("ignore:`torch.cuda.amp.autocast:FutureWarning")
@@ -88,8 +87,7 @@ def test_the_registry_resolves_vggt_models_to_this_adapter():
 def test_the_profile_run_5_made_patches_vggt_1b_and_comes_off_exactly():
     # BENCHMARKS.md's call 3 checks this committed profile end to end on the device without searching again; it
     # must keep fitting the full-size architecture as the code changes.
-    path = (Path(__file__).resolve().parents[1] / "benchmarks" / "results" / "h200-2026-12-21-run5"
-            / "profile_bench_profile.yaml")
+    path = RUN5 / "profile_bench_profile.yaml"
     model = VGGTAdapter().build("vggt", "random", device="meta")
     forwards = [site.module.forward for site in VGGTAdapter().global_sites(model)]
     handle = saf3r.patch(model, path)
