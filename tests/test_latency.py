@@ -192,7 +192,6 @@ def test_cli_profile_budget_time_measures_on_the_cpu_and_inspect_shows_both_cost
 
 def test_the_latency_table_script_runs_end_to_end(tmp_path, monkeypatch, capsys):
     import importlib.util
-    from pathlib import Path
 
     script = Path(__file__).resolve().parents[1] / "benchmarks" / "latency_table.py"
     spec = importlib.util.spec_from_file_location("latency_table_script", script)
