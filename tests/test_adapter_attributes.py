@@ -231,11 +231,11 @@ def test_the_profiler_runs_on_the_lean_path_and_makes_the_same_profile(name, mon
     lean_path = type(adapter).lean_path
     monkeypatch.setattr(type(adapter), "lean_path", lambda self, m, dtype=None: entered.append(m) or
                         lean_path(self, m, dtype))
-    forwards = {path: dict(vars(module)) for path, module in model.named_modules()}
+    before = {path: dict(vars(module)) for path, module in model.named_modules()}
     scene = [(args, kwargs)]
     lean = saf3r.profile_model(model, scene, sparsity=0.5, adapter=adapter, progress=False)
     assert entered == [model] and lean.search["timing"]["lean_path"] is True
-    assert {path: dict(vars(module)) for path, module in model.named_modules()} == forwards
+    assert {path: dict(vars(module)) for path, module in model.named_modules()} == before
     plain = saf3r.profile_model(model, scene, sparsity=0.5, adapter=adapter, progress=False, lean_path=False)
     assert len(entered) == 1 and plain.search["timing"]["lean_path"] is False
     assert lean.layers == plain.layers and lean.search["nmse"] == plain.search["nmse"]
