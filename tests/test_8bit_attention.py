@@ -5,7 +5,7 @@ more than bf16 does, so bf16's error is no baseline for it; the emulation holds 
 allows, a bound on the emulation's own error (:data:`ERROR_BOUND`) holds the scheme to what 8-bit attention
 reaches, and the kernel must stay within a quarter of that error of the emulation.
 
-The kernels run under the Triton interpreter in one child process (``interpreter_child.py``).
+The kernels run under the Triton interpreter in child processes (``interpreter_child.py``).
 """
 from __future__ import annotations
 

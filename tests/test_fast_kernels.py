@@ -2,9 +2,10 @@
 (error at most twice the same-dtype baseline's, + 1e-6), on CPU.
 
 The pure-PyTorch fast paths are called directly on CPU tensors in fp32 and fp16. The Triton kernels run under the Triton
-interpreter (``TRITON_INTERPRET=1``) in one child process — the variable must be set before Triton is imported, and
+interpreter (``TRITON_INTERPRET=1``) in child processes — the variable must be set before Triton is imported, and
 setting it here would change every other test module of the pytest process — in fp32 and fp16 (the interpreter's
-bf16 ``tl.dot`` is wrong). The child runs this file as a script and prints one JSON line per case.
+bf16 ``tl.dot`` is wrong). Each child runs this file as a script and prints one JSON line per case
+(``interpreter_child.py``).
 """
 from __future__ import annotations
 

@@ -3,7 +3,7 @@ upstream's own LayerNorm and 2D RoPE run in float64, with flash-attention's 2× 
 upstream's fp32 math cast to the same dtype, + 1e-6), over a grid of shapes, norms and positions; then every
 registered adapter whose attention it applies to, patched with an all-dense profile, fused against upstream's prep.
 
-The kernel runs under the Triton interpreter in one child process (``TRITON_INTERPRET=1`` must be set before Triton
+The kernel runs under the Triton interpreter in child processes (``TRITON_INTERPRET=1`` must be set before Triton
 is imported), through ``interpreter_child.py`` as ``test_fast_kernels.py`` does.
 """
 from __future__ import annotations
