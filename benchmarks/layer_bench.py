@@ -98,7 +98,12 @@ def sync() -> None:
 
 
 def timed(fn, budget_s: float = 1.5, max_reps: int = 10) -> float:
-    """Median seconds of ``fn()`` over repetitions timed with CUDA events, after one warm-up call."""
+    """Median seconds of ``fn()`` over repetitions timed with CUDA events, after one warm-up call. On the CPU (the
+    smoke test) one call, neither warmed up nor repeated: the interpreter's times say nothing of the card's."""
+    if DEVICE != "cuda":
+        start = time.perf_counter()
+        fn()
+        return time.perf_counter() - start
     fn()
     sync()
     times = []
@@ -288,8 +293,9 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
                 row["mean_keys_per_tile"] = (stop - start).double().mean().item()
                 row["processed_patch_flops"] = processed
                 row["list_mbytes"] = keys.numel() * 4 / 1e6
-        t = timed(lambda: fn(spec, q, k, v, ctx))
-        out = fn(spec, q, k, v, ctx)
+        last = {}  # the last timed call's output is the one checked: on the CPU a shared-key call takes seconds
+        t = timed(lambda: last.update(out=fn(spec, q, k, v, ctx)))
+        out = last.pop("out")
         rows = sample_rows(layout, gen)
         local = fast.dino_local_index(spec, q, k, ctx) if isinstance(spec, DinoTopK) else None
         err = rel_err(out[0][:, rows], oracle(spec, layout, rows, q, k, v, local))
