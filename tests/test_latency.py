@@ -17,7 +17,7 @@ from saf3r_adapters.profiling.profiler import HeadSearch, layout_from_dict, prof
 from saf3r_adapters.profiling.synthetic import planted_scene
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride,
                            TokenLayout)
-from shared_data import RUN4, RUN5
+from shared_data import RUN4, RUN5, RUN6
 
 # One spec of every variant the default candidates use, so that a table of these prices every candidate.
 EVERY_VARIANT = [Stride(4), Stride(64), QProbeTopK(stride=8), DinoTopK(topk=4, source="qk"),
@@ -268,6 +268,21 @@ def test_the_time_budget_estimate_matches_run_5s_completed_search():
     assert estimate["layer_scene_s"] == pytest.approx(measured, rel=0.10)
     # The chosen profile ran faster than its baseline on the card, as issue 10 item 3 asks.
     assert search["cost"]["measured"]["profile"] <= search["cost"]["measured"]["baseline"]
+
+
+def test_the_shipped_h100_table_is_run_6s_and_prices_a_search_like_the_h200s():
+    # Run 6 (H100 80GB HBM3, 2026-12-22) measured the H100's table; the shipped one is it, byte for byte. The two
+    # cards' dense layers differ by 4 % (42.1 and 43.7 ms), so the 10 x 128 search's estimate under the time budget
+    # is near run 5's H200 one: 0.49 s a layer-scene against 0.50 s (an estimate: the H100 search is not run).
+    shipped = latency_module.SHIPPED_DIR / "latency-nvidia-h100-80gb-hbm3.json"
+    assert shipped.read_bytes() == (RUN6 / "latency-card.json").read_bytes()
+    h100 = LatencyTable.load(shipped)
+    assert h100.measured["card"] == "NVIDIA H100 80GB HBM3"
+    layout = TokenLayout(128, (37, 37), special_before=5)
+    estimates = [HeadSearch(24, 16, 64, 0.85, budget="time", latency=table, layout=layout).scoring_estimate()
+                 for table in (h100, LatencyTable.load(latency_module.SHIPPED_DIR / "latency-nvidia-h200.json"))]
+    assert estimates[0]["layer_scene_s"] == pytest.approx(0.4896, rel=1e-3)
+    assert estimates[0]["layer_scene_s"] == pytest.approx(estimates[1]["layer_scene_s"], rel=0.05)
 
 
 def test_a_later_qk_index_owner_scores_fewer_heads_in_the_estimate(cpu_table):
