@@ -217,6 +217,15 @@ def test_shipped_tables_load_and_price_every_default_candidate(path):
         assert 0 < ratio < table.time_ratio(Dense(), layout, table.head_dim) * 5, spec.label
 
 
+H200_TABLE = latency_module.SHIPPED_DIR / "latency-nvidia-h200.json"
+H100_TABLE = latency_module.SHIPPED_DIR / "latency-nvidia-h100-80gb-hbm3.json"
+
+
+@pytest.mark.parametrize("shipped, run", [(H200_TABLE, RUN4), (H100_TABLE, RUN6)], ids=["h200", "h100"])
+def test_a_shipped_table_is_its_device_runs_measurement_byte_for_byte(shipped, run):
+    assert shipped.read_bytes() == (run / "latency-card.json").read_bytes()
+
+
 def run4_rate() -> float:
     """The steady seconds per layer and scene of run 4's profiler run (H200, FLOP budget, the default then): the
     progress bar's last rate in its committed log."""
@@ -227,9 +236,7 @@ def run4_rate() -> float:
 def test_the_search_estimate_matches_run_4s_measured_rate():
     # Run 4 scored VGGT's 24 x 16 heads at 128 frames of 37x37 under the FLOP budget with this table (the shipped
     # H200 one is run 4's, byte for byte), at 2.93 s a layer and scene.
-    shipped = latency_module.SHIPPED_DIR / "latency-nvidia-h200.json"
-    assert shipped.read_bytes() == (RUN4 / "latency-card.json").read_bytes()
-    table = LatencyTable.load(shipped)
+    table = LatencyTable.load(H200_TABLE)
     layout = TokenLayout(128, (37, 37), special_before=5)
     flop_search = HeadSearch(24, 16, 64, 0.85, budget="flops", latency=table, layout=layout)
     estimate = flop_search.scoring_estimate()
@@ -259,7 +266,7 @@ def test_the_time_budget_estimate_matches_run_5s_completed_search():
     # scoring, summed over its 10 scenes x 24 layers).
     search = Profile.load(RUN5 / "profile_bench_profile.yaml").search
     assert search["budget"] == "time" and search["layout"]["grid"] == [37, 37]
-    table = LatencyTable.load(latency_module.SHIPPED_DIR / "latency-nvidia-h200.json")
+    table = LatencyTable.load(H200_TABLE)
     layout = layout_from_dict(search["layout"])
     estimate = HeadSearch(24, 16, 64, 0.85, budget="time", latency=table, layout=layout).scoring_estimate()
     assert estimate == search["timing"]["estimate"]
@@ -270,17 +277,14 @@ def test_the_time_budget_estimate_matches_run_5s_completed_search():
     assert search["cost"]["measured"]["profile"] <= search["cost"]["measured"]["baseline"]
 
 
-def test_the_shipped_h100_table_is_run_6s_and_prices_a_search_like_the_h200s():
-    # Run 6 (H100 80GB HBM3, 2026-12-22) measured the H100's table; the shipped one is it, byte for byte. The two
-    # cards' dense layers differ by 4 % (42.1 and 43.7 ms), so the 10 x 128 search's estimate under the time budget
+def test_the_shipped_h100_table_prices_a_search_like_the_h200s():
+    # Run 6 (H100 80GB HBM3, 2026-12-22) measured the H100's table, the shipped one. The two cards' dense layers differ by 4 % (42.1 and 43.7 ms), so the 10 x 128 search's estimate under the time budget
     # is near run 5's H200 one: 0.49 s a layer-scene against 0.50 s (an estimate: the H100 search is not run).
-    shipped = latency_module.SHIPPED_DIR / "latency-nvidia-h100-80gb-hbm3.json"
-    assert shipped.read_bytes() == (RUN6 / "latency-card.json").read_bytes()
-    h100 = LatencyTable.load(shipped)
+    h100 = LatencyTable.load(H100_TABLE)
     assert h100.measured["card"] == "NVIDIA H100 80GB HBM3"
     layout = TokenLayout(128, (37, 37), special_before=5)
     estimates = [HeadSearch(24, 16, 64, 0.85, budget="time", latency=table, layout=layout).scoring_estimate()
-                 for table in (h100, LatencyTable.load(latency_module.SHIPPED_DIR / "latency-nvidia-h200.json"))]
+                 for table in (h100, LatencyTable.load(H200_TABLE))]
     assert estimates[0]["layer_scene_s"] == pytest.approx(0.4896, rel=1e-3)
     assert estimates[0]["layer_scene_s"] == pytest.approx(estimates[1]["layer_scene_s"], rel=0.05)
 
