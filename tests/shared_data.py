@@ -12,6 +12,7 @@ RESULTS = Path(__file__).resolve().parents[1] / "benchmarks" / "results"
 RUN4 = RESULTS / "h200-2026-12-16-run4"
 RUN5 = RESULTS / "h200-2026-12-21-run5"
 RUN6 = RESULTS / "h100-2026-12-22-run6"
+RUN8 = RESULTS / "h100-2026-12-22-run8"
 
 
 def kitchen_photos(folder: Path, count: int) -> Path:

@@ -17,7 +17,7 @@ from saf3r_adapters.profiling.profiler import HeadSearch, layout_from_dict, prof
 from saf3r_adapters.profiling.synthetic import planted_scene
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip, Stride,
                            TokenLayout)
-from shared_data import RUN4, RUN5, RUN6
+from shared_data import RUN4, RUN5, RUN6, RUN8
 
 # One spec of every variant the default candidates use, so that a table of these prices every candidate.
 EVERY_VARIANT = [Stride(4), Stride(64), QProbeTopK(stride=8), DinoTopK(topk=4, source="qk"),
@@ -259,14 +259,18 @@ def test_the_search_estimate_matches_run_4s_measured_rate():
     assert HeadSearch(24, 16, 64, 0.85, latency=table).scoring_estimate() is None
 
 
-def test_the_time_budget_estimate_matches_run_5s_completed_search():
-    # Run 5 (H200, 2026-12-21) ran the whole 10 x 128-frame search on random-init VGGT under the time budget, the
-    # GPU default, with the shipped H200 table. The estimate this code makes is the one that run printed and kept,
-    # and it is within 10 % of the attention work the run measured (the dense reference and every candidate's
-    # scoring, summed over its 10 scenes x 24 layers).
-    search = Profile.load(RUN5 / "profile_bench_profile.yaml").search
+@pytest.mark.parametrize("made, shipped", [(RUN5 / "profile_bench_profile.yaml", H200_TABLE),
+                                           (RUN8 / "vggt" / "profile_bench_profile.yaml", H100_TABLE)],
+                         ids=["h200-run5", "h100-run8"])
+def test_the_time_budget_estimate_matches_a_completed_search(made, shipped):
+    # Runs 5 (H200, 2026-12-21) and 8 (H100, 2026-12-22) ran the whole 10 x 128-frame search on random-init VGGT
+    # under the time budget, the GPU default, with the card's shipped table. The estimate this code makes is the one
+    # that run printed and kept, and it is within 10 % of the attention work the run measured (the dense reference
+    # and every candidate's scoring, summed over its 10 scenes x 24 layers).
+    search = Profile.load(made).search
     assert search["budget"] == "time" and search["layout"]["grid"] == [37, 37]
-    table = LatencyTable.load(H200_TABLE)
+    assert search["cost"]["time"]["latency_table"].startswith(shipped.stem.removeprefix("latency-"))
+    table = LatencyTable.load(shipped)
     layout = layout_from_dict(search["layout"])
     estimate = HeadSearch(24, 16, 64, 0.85, budget="time", latency=table, layout=layout).scoring_estimate()
     assert estimate == search["timing"]["estimate"]
@@ -278,8 +282,9 @@ def test_the_time_budget_estimate_matches_run_5s_completed_search():
 
 
 def test_the_shipped_h100_table_prices_a_search_like_the_h200s():
-    # Run 6 (H100 80GB HBM3, 2026-12-22) measured the H100's table, the shipped one. The two cards' dense layers differ by 4 % (42.1 and 43.7 ms), so the 10 x 128 search's estimate under the time budget
-    # is near run 5's H200 one: 0.49 s a layer-scene against 0.50 s (an estimate: the H100 search is not run).
+    # Run 6 (H100 80GB HBM3, 2026-12-22) measured the H100's table, the shipped one. The two cards' dense layers
+    # differ by 4 % (42.1 and 43.7 ms), so the 10 x 128 search's estimate under the time budget is near the H200's:
+    # 0.49 s a layer-scene against 0.50 s (run 8's search on the H100 measured 0.513 s).
     h100 = LatencyTable.load(H100_TABLE)
     assert h100.measured["card"] == "NVIDIA H100 80GB HBM3"
     layout = TokenLayout(128, (37, 37), special_before=5)

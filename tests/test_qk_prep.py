@@ -216,6 +216,58 @@ def test_fused_prep_applies_to_every_global_layer_of_the_full_size_models(model_
     assert [site.module for site in adapter.frame_sites(model)] == [block.attn for block in frame_blocks]
 
 
+class _ToyAttention(nn.Module):
+    """A DINOv2-style attention of 2 heads × 16 with ``norm`` as its q/k norms and DA3's upstream 2D RoPE; its
+    ``forward`` is upstream's: its own norms and RoPE, then SDPA."""
+
+    def __init__(self, norm):
+        super().__init__()
+        torch.manual_seed(0)
+        self.qkv, self.num_heads, self.proj = nn.Linear(32, 96), 2, nn.Linear(32, 32)
+        self.q_norm, self.k_norm, self.proj_drop, self.attn_drop = norm(16), norm(16), nn.Identity(), nn.Dropout(0.0)
+        self.rope = _upstream_rope()
+        self.eval()
+
+    def forward(self, x, pos=None):
+        from torch.nn.functional import scaled_dot_product_attention as sdpa
+
+        b, n, c = x.shape
+        q, k, v = self.qkv(x).reshape(b, n, 3, 2, 16).permute(2, 0, 3, 1, 4).unbind(0)
+        q, k = self.rope(self.q_norm(q), pos), self.rope(self.k_norm(k), pos)
+        return self.proj(sdpa(q, k, v).transpose(1, 2).reshape(b, n, c))
+
+
+def _toy_input():
+    x = torch.randn(1, 12, 32)
+    pos = torch.stack(torch.meshgrid(torch.arange(3), torch.arange(4), indexing="ij"), -1).reshape(1, 12, 2)
+    return x, pos
+
+
+def test_default_prep_is_fused_and_falls_back_silently_on_cpu_tensors(monkeypatch):
+    """With ``$SAF3R_QK_PREP`` unset the mode is ``fused``; on CPU tensors, also under Triton's interpreter (which
+    runs the kernel only where the variable names it), upstream's ops run, bitwise, the kernel is never called and
+    nothing warns."""
+    from torch.nn.functional import scaled_dot_product_attention as sdpa
+
+    from saf3r_adapters.kit import attention as kit_attention
+
+    monkeypatch.delenv("SAF3R_QK_PREP", raising=False)
+    monkeypatch.setattr(kit_attention, "_WARNED", set())
+    monkeypatch.setattr(kit_attention, "fused_qk_prep", lambda *a, **k: pytest.fail("the fused kernel was looked up"))
+    assert kit_attention.qk_prep() == "fused"
+    attn = _ToyAttention(nn.LayerNorm)
+    x, pos = _toy_input()
+    frame_forward = kit_attention.prep_switched_forward(attn, lambda *a, **k: pytest.fail("fused frame forward"))
+    for interpreter in ("0", "1"):
+        monkeypatch.setenv("TRITON_INTERPRET", interpreter)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            out = kit_attention.dinov2_attention_forward(attn, sdpa)(x, pos)
+            assert not kit_attention.fused_prep_wanted(x)
+            torch.testing.assert_close(frame_forward(x, pos=pos), out, rtol=0, atol=0)
+        torch.testing.assert_close(out, attn(x, pos), rtol=0, atol=0)
+
+
 def test_fused_prep_that_cannot_run_warns_once_and_runs_upstream(monkeypatch):
     """``SAF3R_QK_PREP=fused`` on CPU tensors (no interpreter), on an attention whose norms the kernel does not
     reproduce, or with a Triton that is found but does not import: upstream's ops run (bitwise the module's output)
@@ -227,29 +279,13 @@ def test_fused_prep_that_cannot_run_warns_once_and_runs_upstream(monkeypatch):
     monkeypatch.delenv("TRITON_INTERPRET", raising=False)
     monkeypatch.setattr(kit_attention, "_WARNED", set())
     monkeypatch.setenv("SAF3R_QK_PREP", "fused")
-
-    def attention(norm):
-        torch.manual_seed(0)
-        attn = nn.Module()
-        attn.qkv, attn.num_heads, attn.proj = nn.Linear(32, 96), 2, nn.Linear(32, 32)
-        attn.q_norm, attn.k_norm, attn.proj_drop, attn.attn_drop = norm(16), norm(16), nn.Identity(), nn.Dropout(0.0)
-        attn.rope = _upstream_rope()
-        return attn.eval()
-
-    def upstream_output(attn, x, pos):
-        b, n, c = x.shape
-        q, k, v = attn.qkv(x).reshape(b, n, 3, 2, 16).permute(2, 0, 3, 1, 4).unbind(0)
-        q, k = attn.rope(attn.q_norm(q), pos), attn.rope(attn.k_norm(k), pos)
-        return attn.proj(sdpa(q, k, v).transpose(1, 2).reshape(b, n, c))
-
-    x = torch.randn(1, 12, 32)
-    pos = torch.stack(torch.meshgrid(torch.arange(3), torch.arange(4), indexing="ij"), -1).reshape(1, 12, 2)
-    attn = attention(nn.LayerNorm)
+    x, pos = _toy_input()
+    attn = _ToyAttention(nn.LayerNorm)
     forward = kit_attention.dinov2_attention_forward(attn, sdpa)
     with pytest.warns(UserWarning, match=r"SAF3R_QK_PREP=fused: upstream's q/k preparation runs instead \(the "
                                          r"inputs are not on a CUDA device\)"):
         out = forward(x, pos)
-    torch.testing.assert_close(out, upstream_output(attn, x, pos), rtol=0, atol=0)
+    torch.testing.assert_close(out, attn(x, pos), rtol=0, atol=0)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         forward(x, pos)  # once per reason
@@ -264,25 +300,26 @@ def test_fused_prep_that_cannot_run_warns_once_and_runs_upstream(monkeypatch):
 
     pytest.importorskip("triton")
     monkeypatch.setenv("TRITON_INTERPRET", "1")  # the forward's device test passes; the kernel is never reached
-    attn = attention(RMSNorm)
-    with pytest.warns(UserWarning, match="Module's q/k norms, RoPE or head dim are not ones the kernel reproduces"):
+    attn = _ToyAttention(RMSNorm)
+    with pytest.warns(UserWarning, match="_ToyAttention's q/k norms, RoPE or head dim are not ones the kernel "
+                                         "reproduces"):
         out = kit_attention.dinov2_attention_forward(attn, sdpa)(x, pos)
-    torch.testing.assert_close(out, upstream_output(attn, x, pos), rtol=0, atol=0)
+    torch.testing.assert_close(out, attn(x, pos), rtol=0, atol=0)
 
-    attn = attention(nn.LayerNorm)  # one the kernel reproduces, with a Triton that is found but does not import
+    attn = _ToyAttention(nn.LayerNorm)  # one the kernel reproduces, with a Triton that is found but does not import
     import saf3r_kernels
     monkeypatch.setitem(sys.modules, "saf3r_kernels.triton_qk", None)  # `import` of a None entry: ImportError
     monkeypatch.delattr(saf3r_kernels, "triton_qk", raising=False)  # (an earlier import left it on the package)
     with pytest.warns(UserWarning, match="Triton is installed but saf3r_kernels.triton_qk does not import"):
         out = kit_attention.dinov2_attention_forward(attn, sdpa)(x, pos)
-    torch.testing.assert_close(out, upstream_output(attn, x, pos), rtol=0, atol=0)
+    torch.testing.assert_close(out, attn(x, pos), rtol=0, atol=0)
 
 
 @pytest.mark.parametrize("name", FUSED_ADAPTERS)
 def test_patch_puts_a_forward_on_every_frame_local_attention_and_takes_it_back(name):
-    """A patch overrides the forward of each frame-local attention module (``frame_sites``), which with the default
-    preparation is the module's own: outputs bitwise the unpatched model's under an all-dense profile; removing the
-    patch leaves no instance forward."""
+    """A patch overrides the forward of each frame-local attention module (``frame_sites``), which on CPU tensors
+    with the default preparation is the module's own: outputs bitwise the unpatched model's under an all-dense
+    profile; removing the patch leaves no instance forward."""
     pytest.importorskip("triton")
     import saf3r_adapters as saf3r
     from saf3r_adapters.testing import flatten_outputs
@@ -312,13 +349,13 @@ def test_unknown_qk_prep_mode_is_one_clear_error_at_patch_time(monkeypatch, toy_
     from saf3r_adapters.kit.attention import qk_prep
 
     monkeypatch.setenv("SAF3R_QK_PREP", "fast")
-    with pytest.raises(Saf3rError, match="SAF3R_QK_PREP='fast': expected one of upstream, fused"):
+    with pytest.raises(Saf3rError, match="SAF3R_QK_PREP='fast': expected one of fused, upstream"):
         qk_prep()
     with pytest.raises(Saf3rError, match="SAF3R_QK_PREP='fast'"):
         saf3r.patch(toy_model, "dense")
     assert not any("forward" in m.__dict__ for m in toy_model.modules())  # nothing left patched
     monkeypatch.delenv("SAF3R_QK_PREP")
-    assert qk_prep() == "upstream"
+    assert qk_prep() == "fused"
 
 
 def test_qk_prep_bench_runs_on_a_tiny_layer(tmp_path):

@@ -211,9 +211,9 @@ class Adapter:
 
     def frame_sites(self, model: nn.Module) -> list[AttnSite]:
         """The frame-local attention modules (each frame's tokens among themselves) that keep dense attention but
-        whose q/k preparation ``SAF3R_QK_PREP=fused`` also runs as one kernel, through :meth:`attention_forward`
-        with SDPA as ``attend`` (:func:`frame_attention_sites` builds the list; ``layer`` counts these modules).
-        Default: none."""
+        whose q/k preparation the fused kernel (``SAF3R_QK_PREP``'s default, ``fused``) also runs as one kernel,
+        through :meth:`attention_forward` with SDPA as ``attend`` (:func:`frame_attention_sites` builds the list;
+        ``layer`` counts these modules). Default: none."""
         return []
 
     def frame_parallel(self, model: nn.Module) -> "FramePlan":

@@ -40,7 +40,7 @@ class PatchHandle(InstanceOverrides):
         lean_attention: whether every global layer attends a chunk of heads at a time.
         sites: the patched :class:`AttnSite` list, ordered by global layer.
         frame_sites: the frame-local attention modules (:meth:`Adapter.frame_sites`): dense attention as upstream
-            runs it, their q/k preparation fused under ``SAF3R_QK_PREP=fused``.
+            runs it, their q/k preparation fused on CUDA tensors unless ``SAF3R_QK_PREP=upstream``.
         last_layout: the :class:`TokenLayout` of the latest input (None before the first forward).
         last_anchor: ``[B]`` input-frame index of the anchor the model chose for the latest input (models whose
             anchor is chosen per input), else None.
@@ -77,7 +77,7 @@ class PatchHandle(InstanceOverrides):
             attend = (self._attend_fn(plan, site) if attend_factory is None
                       else attend_factory(site, plan, self._require_context))
             self._replace_forward(site, self.adapter.attention_forward(site, attend))
-        for site in self.frame_sites:  # dense attention; under SAF3R_QK_PREP=fused the fused q/k preparation
+        for site in self.frame_sites:  # dense attention, the fused q/k preparation where it runs
             self._replace_forward(site, prep_switched_forward(site.module, self.adapter.attention_forward(site, sdpa)))
         layout_module = self.adapter.layout_module(self.model)
         self._hooks.append(layout_module.register_forward_pre_hook(self._begin_input, with_kwargs=True))

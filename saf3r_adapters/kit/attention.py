@@ -26,20 +26,35 @@ def heads_per_chunk(num_heads: int, tokens: int, head_dim: int, batch: int = 1) 
     return max(1, min(num_heads, HEAD_CHUNK_BYTES // max(1, batch * tokens * head_dim * 4)))
 
 
-QK_PREPS = ("upstream", "fused")
-"""How a patched DINOv2-style attention prepares q and k (``$SAF3R_QK_PREP``): ``upstream``, the module's own
-norms and RoPE (the default: bitwise upstream's); ``fused``, one Triton kernel per tensor (:func:`fused_qk_prep`)."""
+QK_PREPS = ("fused", "upstream")
+"""How a patched DINOv2-style attention prepares q and k (``$SAF3R_QK_PREP``): ``fused`` (the default), one Triton
+kernel per tensor (:func:`fused_qk_prep`) where it runs (:func:`fused_prep_wanted`, :func:`fused_prep_applies`),
+the module's own ops elsewhere; ``upstream``, the module's own norms and RoPE everywhere, bitwise upstream's. The
+default is fused because on an H100 it made VGGT's and DA3-Giant's saf3r forward at 500 frames 13 % and 11 % faster
+and 1.2 and 7.6 GB lighter (BENCHMARKS.md, run 9)."""
 ROPE2D_TABLES = {"RotaryPositionEmbedding2D": "_compute_frequency_components", "RoPE2D": "get_cos_sin"}
 """Upstream 2D RoPE classes the fused preparation reproduces, and the method of each that returns its ``(cos, sin)``
 tables ``(dim, seq_len, device, dtype)``: VGGT's and DA3's, and π³'s PyTorch one (not its compiled cuRoPE2D)."""
 
 
 def qk_prep() -> str:
-    """``$SAF3R_QK_PREP``, else ``upstream``; another value is a :class:`Saf3rError`."""
+    """``$SAF3R_QK_PREP``, else ``fused``; another value is a :class:`Saf3rError`."""
     mode = os.environ.get("SAF3R_QK_PREP") or QK_PREPS[0]
     if mode not in QK_PREPS:
         raise Saf3rError(f"SAF3R_QK_PREP={mode!r}: expected one of {', '.join(QK_PREPS)}")
     return mode
+
+
+def fused_prep_asked() -> bool:
+    """Whether ``$SAF3R_QK_PREP`` names ``fused`` (not the default): then a forward where it cannot run warns."""
+    return os.environ.get("SAF3R_QK_PREP") == "fused"
+
+
+def fused_prep_wanted(x: torch.Tensor) -> bool:
+    """Whether a forward on ``x`` takes the fused preparation (where the module fits, :func:`fused_prep_applies`):
+    :func:`qk_prep` is ``fused`` and ``x`` is on a CUDA device, or on the CPU under Triton's interpreter where
+    ``SAF3R_QK_PREP=fused`` names it (the tests; the default leaves the interpreter's CPU runs upstream's)."""
+    return qk_prep() == "fused" and (x.is_cuda or (_interpreting() and fused_prep_asked()))
 
 
 def fused_qk_prep(attn: nn.Module, cast_qk_to_v: bool = False) -> Callable | None:
@@ -124,12 +139,14 @@ def sdpa(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
 
 
 def prep_switched_forward(module: nn.Module, fused_forward: Callable) -> Callable:
-    """``forward`` of a frame-local attention module: ``fused_forward`` under ``SAF3R_QK_PREP=fused``, else the
-    module's own class forward (bitwise upstream), chosen per call like the global layers' preparation."""
+    """``forward(x, ...)`` of a frame-local attention module: ``fused_forward`` where the fused preparation runs on
+    ``x`` (:func:`fused_prep_wanted`), else the module's own class forward (bitwise upstream), chosen per call like
+    the global layers' preparation."""
     own = type(module).forward.__get__(module)
 
     def forward(*args, **kwargs):
-        return (fused_forward if qk_prep() == "fused" else own)(*args, **kwargs)
+        x = args[0] if args else kwargs["x"]
+        return (fused_forward if fused_prep_wanted(x) else own)(*args, **kwargs)
 
     return forward
 
@@ -145,7 +162,7 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
     When ``attend`` takes head chunks (``attend.takes_head_chunks``, saf3r's own patch), the norms, RoPE and
     attention run a chunk of heads at a time (:func:`heads_per_chunk`): the same per-head math, without the
     whole layer's fp32 q and k and their RoPE intermediates alive at once. With ``SAF3R_QK_PREP=fused``
-    (:func:`qk_prep`), on CUDA tensors the norms and RoPE of q and of k run as one kernel each
+    (:func:`qk_prep`, the default), on CUDA tensors the norms and RoPE of q and of k run as one kernel each
     (:func:`fused_qk_prep`).
     """
     qk_prep()  # a bad $SAF3R_QK_PREP fails when the forward is built (at patch time), not inside a forward
@@ -164,20 +181,19 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
         q_all, k_all, v = qkv.unbind(0)
         rope = getattr(attn, "rope", None)
         fused_prep = None
-        if qk_prep() == "fused":
-            if not (x.is_cuda or _interpreting()):
-                _upstream_prep_instead("the inputs are not on a CUDA device")
-            else:
-                if fused is _UNRESOLVED:
-                    fused = fused_qk_prep(attn, cast_qk_to_v)
-                    if fused is None:
-                        # Where the module fits, the one way left to None is a Triton found that fails to import.
-                        unfused_reason = (fused_prep_mismatch(attn)
-                                          or "Triton is installed but saf3r_kernels.triton_qk does not import")
+        if not fused_prep_wanted(x):
+            _upstream_prep_instead("the inputs are not on a CUDA device")
+        else:
+            if fused is _UNRESOLVED:
+                fused = fused_qk_prep(attn, cast_qk_to_v)
                 if fused is None:
-                    _upstream_prep_instead(unfused_reason)
-                else:  # the tables once per forward, not per head chunk
-                    fused_prep = fused(pos, v.dtype, q_all)
+                    # Where the module fits, the one way left to None is a Triton found that fails to import.
+                    unfused_reason = (fused_prep_mismatch(attn)
+                                      or "Triton is installed but saf3r_kernels.triton_qk does not import")
+            if fused is None:
+                _upstream_prep_instead(unfused_reason)
+            else:  # the tables once per forward, not per head chunk
+                fused_prep = fused(pos, v.dtype, q_all)
 
         def prepare(q, k):
             if fused_prep is not None:
@@ -213,8 +229,9 @@ _WARNED: set[str] = set()
 
 
 def _upstream_prep_instead(reason: str) -> None:
-    # Once per reason and process: a user who asked for the fused prep learns that it did not run, and why.
-    if reason not in _WARNED:
+    # Once per reason and process: a user who asked for the fused prep by name learns that it did not run, and why.
+    # The default falls back in silence (CPU runs, a module the kernel does not reproduce, SAF3R_QK_PREP=upstream).
+    if fused_prep_asked() and reason not in _WARNED:
         _WARNED.add(reason)
         warnings.warn(f"SAF3R_QK_PREP=fused: upstream's q/k preparation runs instead ({reason})", stacklevel=3)
 
