@@ -67,14 +67,14 @@ def bound_rows(documents: list[dict], targets: dict[str, float]) -> list[dict]:
 
 def table(rows: list[dict]) -> str:
     """The rows as a Markdown table (what BENCHMARKS.md quotes)."""
-    lines = ["| model | S | dense | saf3r | speed-up | kept share | bound | reached | target | non-global for "
-             "target | kept share for target |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| model | configuration | S | dense | saf3r | speed-up | kept share | bound | reached | target | "
+             "non-global for target | kept share for target |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         target = "–" if r["target"] is None else f"{r['target']:g}×"
         need_rest = "–" if r["target"] is None else (
             f"{r['non_global_for_target_s']:.2f} s" if r["non_global_for_target_s"] > 0 else "none (< 0)")
         need_kept = "–" if r["target"] is None else f"{r['kept_share_for_target']:.3f}"
-        lines.append(f"| {r['model']} | {r['frames']} | {r['dense_s']:.2f} s | {r['saf3r_s']:.2f} s | "
+        lines.append(f"| {r['model']} | {r['config']} | {r['frames']} | {r['dense_s']:.2f} s | {r['saf3r_s']:.2f} s | "
                      f"{r['speedup']:.2f}× | {r['kept_share']:.3f} | {r['bound']:.2f}× | {r['share_of_bound']:.0%} | "
                      f"{target} | {need_rest} | {need_kept} |")
     return "\n".join(lines)

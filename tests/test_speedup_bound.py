@@ -39,7 +39,7 @@ def test_rows_pair_dense_and_saf3r_of_one_size_and_skip_the_rest():
     rows = speedup_bound.bound_rows([document(DENSE, SAF3R, failed, alone)], {"vggt": 6.0})
     assert [(r["model"], r["frames"], r["config"], r["card"]) for r in rows] == [("vggt", 500, "saf3r",
                                                                                   "NVIDIA H200")]
-    assert "| vggt | 500 | 100.00 s | 25.00 s | 4.00× | 0.100 | 5.00× | 80% | 6× | 6.00 s |" in \
+    assert "| vggt | saf3r | 500 | 100.00 s | 25.00 s | 4.00× | 0.100 | 5.00× | 80% | 6× | 6.00 s |" in \
         speedup_bound.table(rows)
 
 
