@@ -22,5 +22,7 @@ if [ -n "$shipped" ]; then  # the search uses the shipped table whatever is meas
 else
     timeout 100 python benchmarks/latency_table.py --out "$table" 2>&1 | tee -a "$out/profiler.log"
 fi
+# The log keeps the progress and the per-scene lines: warnings' source lines (indented) and the summary JSON printed
+# to stdout (indented, between lone braces; profile_bench.json has it) are left out.
 timeout "$limit" python benchmarks/profile_bench.py --out "$out/vggt" --model vggt --weights random \
-    --scenes "$scenes" --frames 128 "$@" 2>&1 | grep -v '^ ' | tee -a "$out/profiler.log"
+    --scenes "$scenes" --frames 128 "$@" 2>&1 | grep -v -e '^ ' -e '^[{}]$' | tee -a "$out/profiler.log"
