@@ -269,8 +269,8 @@ def test_the_time_budget_estimate_matches_a_completed_search(made, shipped):
     # and every candidate's scoring, summed over its 10 scenes x 24 layers).
     search = Profile.load(made).search
     assert search["budget"] == "time" and search["layout"]["grid"] == [37, 37]
-    assert search["cost"]["time"]["latency_table"].startswith(shipped.stem.removeprefix("latency-"))
     table = LatencyTable.load(shipped)
+    assert search["cost"]["time"]["latency_table"].startswith(f"{table.device} (")  # the search priced with it
     layout = layout_from_dict(search["layout"])
     estimate = HeadSearch(24, 16, 64, 0.85, budget="time", latency=table, layout=layout).scoring_estimate()
     assert estimate == search["timing"]["estimate"]

@@ -181,9 +181,7 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
         q_all, k_all, v = qkv.unbind(0)
         rope = getattr(attn, "rope", None)
         fused_prep = None
-        if not fused_prep_wanted(x):
-            _upstream_prep_instead("the inputs are not on a CUDA device")
-        else:
+        if fused_prep_wanted(x):
             if fused is _UNRESOLVED:
                 fused = fused_qk_prep(attn, cast_qk_to_v)
                 if fused is None:
@@ -194,6 +192,8 @@ def dinov2_attention_forward(attn: nn.Module, attend: Attend, cast_qk_to_v: bool
                 _upstream_prep_instead(unfused_reason)
             else:  # the tables once per forward, not per head chunk
                 fused_prep = fused(pos, v.dtype, q_all)
+        elif qk_prep() == "fused":  # not SAF3R_QK_PREP=upstream: so the inputs are what keeps the kernel out
+            _upstream_prep_instead("the inputs are not on a CUDA device")
 
         def prepare(q, k):
             if fused_prep is not None:
