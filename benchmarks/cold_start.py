@@ -24,7 +24,10 @@ Per model, seven child processes (or those `--processes` names) share one Triton
    (``saf3r_kernels.attend.one_head``) then plan once per power-of-two class of kept-key counts, not per count.
 
 Reported per process and configuration: the first and second forward's latency (CUDA events, after a
-synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; the number of
+synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; each forward's time
+by region (``regions_s``: the e2e benchmark's regions, i.e. the global-attention modules, the adapter's timing
+regions and the DINO index builders, plus ``park``, saf3r moving its per-input tensors to pinned host memory, whose
+first call at a new size allocates it), so that a first forward's excess over the second has a place; the number of
 kernels in the cache; the SDPA calls of a first forward and their distinct shapes (q, k, v), which cuDNN plans one
 each; of those, the calls in the BSHD layout the AVOID_RECOMPILE path takes and their distinct keys with the
 sequence lengths rounded up to powers of two (what that path plans; the model's own dense calls are not BSHD).
@@ -76,7 +79,9 @@ def child(args) -> dict:
     import saf3r_adapters as saf3r
     from bench_env import random_model
     from saf3r_adapters.running.inference import resolve_profile
+    from e2e_bench import Clock, SpanTimer, index_functions, region_modules
     from saf3r_kernels.attend import sparse_sdpa_choice
+    from saf3r_kernels.context import KernelContext
 
     device = torch.device(args.device)
     cuda = device.type == "cuda"
@@ -101,8 +106,12 @@ def child(args) -> dict:
         return real_sdpa(q, k, v, *rest, **kw)
 
     F.scaled_dot_product_attention = counted_sdpa
+    timer = SpanTimer(Clock(device))
+    for region, modules in region_modules(adapter, model).items():
+        timer.time_modules(region, modules)
 
     def forward():
+        timer.reset()
         if cuda:
             torch.cuda.synchronize()
             start, end = torch.cuda.Event(enable_timing=True), torch.cuda.Event(enable_timing=True)
@@ -117,7 +126,12 @@ def child(args) -> dict:
             torch.cuda.synchronize()
         # Host time too: compilation happens on the host while the GPU waits, and events measure it as well.
         host_s = time.perf_counter() - host
-        return {"event_s": start.elapsed_time(end) / 1e3 if cuda else host_s, "host_s": host_s}
+        regions = timer.totals()
+        event_s = start.elapsed_time(end) / 1e3 if cuda else host_s
+        # the index builders and park run inside the global-attention modules: not counted twice
+        regions["other"] = event_s - sum(seconds for region, seconds in regions.items()
+                                         if region not in ("dino_index", "park"))
+        return {"event_s": event_s, "host_s": host_s, "regions_s": regions}
 
     backends = nullcontext()
     if args.sdpa == "flash":
@@ -126,7 +140,8 @@ def child(args) -> dict:
         backends = sdpa_kernel([SDPBackend.FLASH_ATTENTION, SDPBackend.EFFICIENT_ATTENTION])
     record["sdpa"] = args.sdpa
     record["sparse_sdpa"] = sparse_sdpa_choice()  # as this process reads it
-    with backends:
+    with backends, timer.time_functions("dino_index", index_functions()), \
+            timer.time_functions("park", [(KernelContext, "park")]):
         for label in args.order.split(","):
             handle = saf3r.patch(model, profile, adapter=adapter) if label == "saf3r" else nullcontext()
             with handle:
@@ -138,6 +153,9 @@ def child(args) -> dict:
                 second = forward()
             record[label] = {"first": first, "second": second,
                              "first_over_second": first["host_s"] / second["host_s"],
+                             "first_minus_second_by_region_s": {
+                                 region: first["regions_s"][region] - second["regions_s"][region]
+                                 for region in first["regions_s"]},
                              "sdpa_calls": calls, "sdpa_shapes": shapes,
                              "sdpa_bshd_calls": bshd_calls, "sdpa_bshd_rounded_keys": bshd_keys}
     record["card"] = torch.cuda.get_device_name(device) if cuda else "cpu"

@@ -33,6 +33,16 @@ def test_cold_start_cpu_smoke(tmp_path):
         for label in ("saf3r", "dense"):
             assert run[label]["first"]["host_s"] > 0 and run[label]["first_over_second"] > 0
             assert 1 <= run[label]["sdpa_shapes"] <= run[label]["sdpa_calls"], name
+            # every forward's time by region: the regions add up to the forward, and only saf3r parks
+            for forward in ("first", "second"):
+                regions = run[label][forward]["regions_s"]
+                assert {"global_attention", "dino_encoder", "frame_blocks", "heads", "dino_index", "park",
+                        "other"} <= set(regions), name
+                assert regions["global_attention"] > 0 and regions["frame_blocks"] > 0, name
+                assert (regions["park"] > 0) == (label == "saf3r"), name
+                covered = sum(seconds for region, seconds in regions.items() if region not in ("dino_index", "park"))
+                assert covered == pytest.approx(run[label][forward]["event_s"]), name
+            assert set(run[label]["first_minus_second_by_region_s"]) == set(run[label]["first"]["regions_s"])
         assert run["dense"]["sdpa_shapes"] == 3, name  # the DINO encoder's, frame and global attention's shapes
     # one call per head for the kernels' kept keys: more calls, no more shapes on this one-stride profile
     per_head, batched = runs["warm_cache_dense_first_sparse_per_head"]["saf3r"], runs["warm_cache_dense_first"]["saf3r"]
