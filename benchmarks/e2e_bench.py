@@ -279,6 +279,16 @@ def measure(model, adapter, profile, frames: int, image_hw, args, timer: SpanTim
     return record
 
 
+def qk_prep_that_runs(mode: str, device: torch.device) -> str:
+    """The q/k preparation a patched forward on ``device`` takes under ``SAF3R_QK_PREP=mode`` (set): the library's
+    own rule (``kit.attention.fused_prep_wanted``), so that a CPU run does not record a fused prep it did not run."""
+    from saf3r_adapters.kit.attention import fused_prep_wanted
+
+    if mode == "fused" and not fused_prep_wanted(torch.empty(0, device=device)):
+        return "upstream (the fused prep runs on CUDA tensors only)"
+    return mode
+
+
 def index_functions() -> list:
     import importlib
 
@@ -371,9 +381,10 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
                 else:
                     if lean_path is not None:
                         lean_path.set(config.lean)
-                    record["qk_prep"] = config.qk_prep if profile is not None else "upstream (unpatched)"
-                    record["sparse_sdpa"] = config.sparse_sdpa if profile is not None else "(unpatched)"
                     os.environ["SAF3R_QK_PREP"] = config.qk_prep
+                    record["qk_prep"] = qk_prep_that_runs(config.qk_prep, device) if profile is not None \
+                        else "upstream (unpatched)"
+                    record["sparse_sdpa"] = config.sparse_sdpa if profile is not None else "(unpatched)"
                     os.environ["SAF3R_SPARSE_SDPA"] = config.sparse_sdpa
                     try:
                         record.update(measure(model, adapter, profile, frames, image_hw, args, timer,

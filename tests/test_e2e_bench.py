@@ -178,6 +178,24 @@ def test_qk_prep_modes_run_each_patched_configuration_once_per_mode(tmp_path):
     assert bad.returncode == 2 and "--qk-prep: each mode once" in bad.stderr.strip().splitlines()[-1]
 
 
+def test_a_cpu_run_records_the_q_k_preparation_it_ran(tmp_path):
+    """Without Triton's interpreter a CPU forward takes upstream's q/k preparation whatever --qk-prep says
+    (kit.attention.fused_prep_wanted): the record says so, not ``fused``."""
+    from saf3r_vggt.adapter import VGGTAdapter
+
+    pytest.importorskip("vggt", reason=f"upstream VGGT is not installed: {VGGTAdapter.install_hint}")
+    out = tmp_path / "e2e.json"
+    cmd = [sys.executable, str(REPO / "benchmarks" / "e2e_bench.py"), "--out", str(out), "--device", "cpu",
+           "--tiny", "--models", "vggt", "--frames", "2", "--warmup-frames", "2", "--configs", "saf3r",
+           "--profile", "s4=uniform:stride,stride=4", "--qk-prep", "upstream", "fused"]
+    env = {key: value for key, value in os.environ.items() if key not in ("TRITON_INTERPRET", "SAF3R_QK_PREP")}
+    done = subprocess.run(cmd, capture_output=True, text=True, cwd=REPO, timeout=300, env=env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    runs = {r["config"]: r for r in json.loads(out.read_text())["models"]["vggt"]["runs"]}
+    assert {label: r["qk_prep"] for label, r in runs.items()} == {
+        "saf3r-s4": "upstream", "saf3r-s4+fused": "upstream (the fused prep runs on CUDA tensors only)"}
+
+
 def test_sparse_sdpa_modes_run_each_patched_configuration_once_per_mode(tmp_path):
     """--sparse-sdpa default 8bit: every patched configuration twice (``LABEL`` and ``LABEL+8bit``), each record
     naming its mode; a mode named twice is exit 2. DA3's tiny model has VGGT's head dim (64, which the 8-bit kernel
