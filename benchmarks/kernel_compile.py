@@ -64,8 +64,8 @@ DINO_SPECS = {
     "token_dino_k16": DinoTopK(topk=16, source="dino"),  # the largest K the fused index kernel takes
     "token_qk_k4_no_special": DinoTopK(topk=4, source="qk", keep_special=False),
     "block16": DinoTopK(topk=4, source="qk", mode="block", block=16),  # union schedule
-    "block64": DinoTopK(topk=4, source="qk", mode="block", block=64),  # union schedule
-    "block32": DinoTopK(topk=4, source="qk", mode="block", block=32),  # union lists (tile_attention)
+    "block64": DinoTopK(topk=4, source="qk", mode="block", block=64),  # union lists (tile_attention), 64 rows
+    "block32": DinoTopK(topk=4, source="qk", mode="block", block=32),  # union lists, 32 rows
 }
 
 

@@ -59,12 +59,14 @@ KINDS = {
     "dino-block16": DinoTopK(topk=4, mode="block", block=16, source="qk", keep_special=False),
     "dino-block64": DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=False),
     "dino-block64-lists": DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=False),
+    "dino-block64-union": DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=False),
 }
 TOKEN_SCHEDULE = {"dino-token-shared": "shared_keys", "dino-token-shared64": "shared_keys_64"}
 """Kinds timed with another token-mode schedule than the default (``fast.token_schedule``)."""
-BLOCK_LISTS = {"dino-block64-lists"}
-"""Block-mode kinds timed on the union-list kernel (``triton_dino.tile_attention``) although their block size runs
-the union schedule (``fast.UNION_TILES``): the two block-mode kernels side by side."""
+BLOCK_KERNEL = {"dino-block64-lists": "lists", "dino-block64-union": "union"}
+"""Block-mode kinds timed on a named kernel whatever their block size runs by default (``fast.block_kernel``):
+``lists``, the union-list kernel (``triton_dino.tile_attention``), or ``union``, the token kernel's union schedule:
+the two block-mode kernels side by side."""
 ORACLE_ROWS = (48, 16)  # sampled patch and special query rows per check
 
 
@@ -259,9 +261,9 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
            "heads": heads}
     union_tiles = fast.UNION_TILES
     if block_mode:
-        row["schedule"] = "lists" if name in BLOCK_LISTS else fast.block_kernel(spec, layout)
-        if row["schedule"] == "lists":
-            fast.UNION_TILES = ()  # this row's kernel; restored below
+        row["schedule"] = BLOCK_KERNEL.get(name) or fast.block_kernel(spec, layout)
+        block = min(spec.block, layout.num_patches)  # this row's kernel; restored below
+        fast.UNION_TILES = (block,) if row["schedule"] == "union" else ()
     if token_mode:
         row["schedule"] = TOKEN_SCHEDULE.get(name, fast.TOKEN_SCHEDULES[0])
         row["tile"] = fast.TOKEN_SCHEDULE_TILES[row["schedule"]]

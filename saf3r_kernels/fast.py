@@ -222,10 +222,13 @@ def token_schedule() -> str:
     return schedule
 
 
-UNION_TILES = (16, 64)
+UNION_TILES = (16,)
 """Block sizes (after clamping to a frame) that block mode runs as :func:`triton_dino.query_attention`'s ``union``
-schedule: each block is one query tile (4×4 or 8×8 patches), whose distinct keys it finds per frame from the index,
-so no union lists are built or stored. Other sizes build the lists (:func:`dino_lists`)."""
+schedule: each block is one query tile (4×4 patches), whose distinct keys it finds per frame from the index, so no
+union lists are built or stored. Other sizes build the lists (:func:`dino_lists`) for
+:func:`triton_dino.tile_attention`. Not 64: on an H100 (BENCHMARKS.md, runs 13 and 15) the lists kernel ran 8×8
+blocks 2.2–3.6× faster than ``union`` (per head, 300 / 500 frames: 22.5 / 66.8 ms against 53.2 / 148.3 on
+random q/k, 10.6 / 30.7 against 38.4 / 107.5 on planted), for lists of 1.3–3.5 GB per input built in 0.05–0.2 s."""
 
 
 def block_kernel(spec: DinoTopK, layout: TokenLayout) -> str:

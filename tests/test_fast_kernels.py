@@ -220,6 +220,17 @@ def _with_schedule(schedule, case, *args):
         del os.environ["SAF3R_DINO_SCHEDULE"]
 
 
+def _with_union_tiles(tiles: tuple, case, *args):
+    """``case(*args)`` with ``fast.UNION_TILES`` set to ``tiles`` (which block sizes run the union schedule)."""
+    from saf3r_kernels import fast
+
+    saved, fast.UNION_TILES = fast.UNION_TILES, tiles
+    try:
+        return case(*args)
+    finally:
+        fast.UNION_TILES = saved
+
+
 def _block_union_builds_no_lists_case():
     """0.0 if block mode of a :data:`fast.UNION_TILES` size runs without building union lists, and another size
     builds them."""
@@ -318,11 +329,16 @@ def _interpreter_cases():
         if dtype == torch.float32:  # 8x8 tiles through the dispatch: one full tile and one of 56 per frame
             cases.append((f"dino_shared_keys_64_schedule-{tag}", lambda dtype=dtype: _with_schedule(
                 "shared_keys_64", _dino_case, DinoTopK(topk=4, source="qk"), big, dtype, 1), "2x"))
-        # Block mode's union schedule on 8x8 tiles: one full tile and one of 56 per frame, extra keys and none.
+        # Block mode on 8x8 tiles (one full tile and one of 56 per frame), extra keys and none: the union schedule
+        # (layer_bench's dino-block64-union row forces it) and the lists kernel, which 64 runs by default.
         for keep_special in (True, False):
             spec = DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=keep_special)
             cases.append((f"dino_block64_union{'-special' * keep_special}-{tag}",
-                          lambda dtype=dtype, spec=spec: _dino_case(spec, big, dtype, 1), "2x"))
+                          lambda dtype=dtype, spec=spec: _with_union_tiles((64,), _dino_case, spec, big, dtype, 1),
+                          "2x"))
+            cases.append((f"dino_block64_lists{'-special' * keep_special}-{tag}",
+                          lambda dtype=dtype, spec=spec: _with_union_tiles((), _dino_case, spec, big, dtype, 1),
+                          "2x"))
         cases.append((f"dino_several_tiles-{tag}",
                       lambda dtype=dtype: _dino_case(DinoTopK(topk=3, source="qk"), big, dtype, heads=1), "2x"))
         for with_extra in (False, True):

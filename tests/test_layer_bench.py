@@ -22,7 +22,8 @@ def test_layer_bench_cpu_smoke(tmp_path):
     rows = json.loads((tmp_path / "layer_bench.json").read_text())["kinds"]
     measured = {row["kind"] for row in rows if row["kind"] != "dense"}
     assert {"stride-s4", "qprobe-s4", "anchor_frame", "own_frame", "broadcast_anchor", "dino-token",
-            "dino-token-shared", "dino-token-shared64", "dino-block64", "dino-block64-lists"} <= measured
+            "dino-token-shared", "dino-token-shared64", "dino-block64", "dino-block64-lists",
+            "dino-block64-union"} <= measured
     for kind, schedule, tile in (("dino-token-shared", "shared_keys", 16),
                                  ("dino-token-shared64", "shared_keys_64", 64)):
         shared = [row for row in rows if row["kind"] == kind]
@@ -30,7 +31,7 @@ def test_layer_bench_cpu_smoke(tmp_path):
                               and 1 <= row["distinct_keys_per_tile_frame"] <= tile * 4 for row in shared)
     # an 8x8 grid: block mode of 64 is one tile per frame, timed on both block kernels; of 16, four tiles
     assert {row["kind"]: row["schedule"] for row in rows if row["kind"].startswith("dino-block")} == {
-        "dino-block16": "union", "dino-block64": "union", "dino-block64-lists": "lists"}
+        "dino-block16": "union", "dino-block64": "lists", "dino-block64-lists": "lists", "dino-block64-union": "union"}
     # the 2x rule's baseline (fp16 dense SDPA against the same oracle) must itself be at fp16 rounding level
     assert all(row["rel_err"] < 2e-3 for row in rows if row["kind"] == "dense")
     failed = [(row["kind"], row.get("inputs"), row.get("error") or row["err_ratio"]) for row in rows
