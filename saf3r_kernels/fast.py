@@ -213,9 +213,9 @@ TOKEN_SCHEDULES = tuple(TOKEN_SCHEDULE_TILES)
 
 
 def token_schedule() -> str:
-    """``$SAF3R_DINO_SCHEDULE``, else ``block_diagonal``: the schedule the GPU measurements in BENCHMARKS.md ran.
-    ``shared_keys`` and ``shared_keys_64`` (sort and deduplicate a tile's keys per step) are for measuring against
-    it."""
+    """``$SAF3R_DINO_SCHEDULE``, else ``block_diagonal``, the fastest on an H100 (BENCHMARKS.md, run 13).
+    ``shared_keys`` and ``shared_keys_64`` (sort and deduplicate a tile's keys per step) ran 11–57× slower there on
+    random and planted q/k; they are kept for measuring against it."""
     schedule = os.environ.get("SAF3R_DINO_SCHEDULE") or TOKEN_SCHEDULES[0]
     if schedule not in TOKEN_SCHEDULES:
         raise ValueError(f"SAF3R_DINO_SCHEDULE={schedule!r}: expected one of {', '.join(TOKEN_SCHEDULES)}")
@@ -228,7 +228,7 @@ schedule: each block is one query tile (4×4 patches), whose distinct keys it fi
 union lists are built or stored. Other sizes build the lists (:func:`dino_lists`) for
 :func:`triton_dino.tile_attention`. Not 64: on an H100 (BENCHMARKS.md, runs 13 and 15) the lists kernel ran 8×8
 blocks 2.2–3.6× faster than ``union`` (per head, 300 / 500 frames: 22.5 / 66.8 ms against 53.2 / 148.3 on
-random q/k, 10.6 / 30.7 against 38.4 / 107.5 on planted), for lists of 1.3–3.5 GB per input built in 0.05–0.2 s."""
+random q/k, 10.6 / 30.7 against 38.4 / 107.5 on planted), for lists of 0.6–3.5 GB per input built in 0.05–0.2 s."""
 
 
 def block_kernel(spec: DinoTopK, layout: TokenLayout) -> str:
