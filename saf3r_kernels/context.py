@@ -10,7 +10,8 @@ from .layout import TokenLayout
 
 class ParkedTensors(dict):
     """Tensors of one input by key, each either on its device or parked in pinned host memory between the layers
-    that read it; :meth:`fetch` brings a parked one back (copy ordered on the current stream).
+    that read it; :meth:`fetch` brings a parked one back (copy ordered on the current stream). A value may also be a
+    tuple of tensors (block mode's union lists): its device tensors are parked and brought back together.
 
     The tensors are read-only: the host copy made at the first :meth:`park` serves every later one, which then only
     drops the device tensor.
@@ -18,27 +19,40 @@ class ParkedTensors(dict):
 
     def __init__(self):
         super().__init__()
-        self._parked: dict[Hashable, torch.device] = {}
-        self._host: dict[Hashable, torch.Tensor] = {}
+        self._parked: dict[Hashable, tuple[torch.device, tuple[bool, ...]]] = {}
+        self._host: dict[Hashable, object] = {}
 
     def fetch(self, key: Hashable, build: Callable[[], object]):
         if key not in self:
             self[key] = build()
         elif key in self._parked:
-            self[key] = self.restore(self[key], self._parked.pop(key))
+            device, moved = self._parked.pop(key)
+            parts = tuple(self.restore(part, device) if was_moved else part
+                          for part, was_moved in zip(_parts(self[key]), moved))
+            self[key] = parts if isinstance(self[key], tuple) else parts[0]
         return self[key]
 
     def park(self) -> None:
         """Move every device tensor to pinned host memory (copies ordered on the current stream, so the device
         memory is reused only after they finished)."""
         for key, value in list(self.items()):
-            if key not in self._parked and isinstance(value, torch.Tensor) and self.parks(value):
-                host = self._host.get(key)
-                if host is None:
-                    host = self._host[key] = self.host_buffer(value)
-                    host.copy_(value, non_blocking=True)
-                self._parked[key] = value.device
-                self[key] = host
+            parts = _parts(value)
+            if key in self._parked or not all(isinstance(part, torch.Tensor) for part in parts):
+                continue
+            moved = tuple(self.parks(part) for part in parts)
+            if not any(moved):
+                continue
+            host = self._host.get(key)
+            if host is None:
+                host_parts = tuple(self._copy_to_host(part) if move else part for part, move in zip(parts, moved))
+                host = self._host[key] = host_parts if isinstance(value, tuple) else host_parts[0]
+            self._parked[key] = (next(part.device for part, move in zip(parts, moved) if move), moved)
+            self[key] = host
+
+    def _copy_to_host(self, value: torch.Tensor) -> torch.Tensor:
+        host = self.host_buffer(value)
+        host.copy_(value, non_blocking=True)
+        return host
 
     @staticmethod
     def parks(value: torch.Tensor) -> bool:
@@ -57,6 +71,10 @@ class ParkedTensors(dict):
         super().clear()
         self._parked.clear()
         self._host.clear()
+
+
+def _parts(value) -> tuple:
+    return value if isinstance(value, tuple) else (value,)
 
 
 class KernelContext:

@@ -164,6 +164,26 @@ def test_parked_tensors_move_out_once_and_come_back_on_use():
     assert not store and not store._parked and not store._host
 
 
+def test_a_tuple_of_tensors_parks_its_device_parts_and_comes_back_whole():
+    # block mode's union lists are a tuple (tiles, starts, stops, keys): they must not stay on the device either
+    store = _ParkingOnCpu()
+    lists = (torch.arange(4, dtype=torch.float64), torch.arange(3), torch.zeros(2, dtype=torch.float64))
+    store.fetch("lists", lambda: lists)
+    store.park()
+    parked = store["lists"]
+    assert [part.dtype for part in parked] == [torch.float32, torch.int64, torch.float32]
+    assert parked[1] is lists[1]  # a part park does not move stays as it is
+    back = store.fetch("lists", lambda: None)
+    assert isinstance(back, tuple) and [part.dtype for part in back] == [torch.float64, torch.int64, torch.float64]
+    assert all(torch.equal(a, b) for a, b in zip(back, lists)) and back[1] is lists[1]
+    store.park()
+    assert store["lists"] is parked  # the first host copy serves every later park
+    store["mixed"] = (torch.ones(1, dtype=torch.float64), "not a tensor")
+    store["nothing"] = (torch.arange(2),)
+    store.park()
+    assert "mixed" not in store._parked and "nothing" not in store._parked
+
+
 def test_the_context_parks_indices_and_key_sets_and_release_keeps_the_key_sets():
     ctx = KernelContext(LAYOUT)
     ctx._cache, ctx._keys = _ParkingOnCpu(), _ParkingOnCpu()
