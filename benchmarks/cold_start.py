@@ -1,25 +1,27 @@
 """Cold-process cost of saf3r's kernels: what a user's first forward pays, in fresh processes.
 
-Per model, seven child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
+Per model, eight child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
 
 1. ``empty_cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
    then dense twice.
 2. ``warm_cache_new_s``: a new process at ``--frames[1]``, the cache filled by process 1: saf3r twice, dense twice.
-3. ``warm_cache_dense_first``: a new process at ``--frames[1]``: dense twice, then saf3r twice. Its dense pays
+3. ``warm_cache_saf3r_only``: a new process at ``--frames[1]``: saf3r twice and nothing else, what a user's
+   ``saf3r run`` is. Cheap at the frame counts users run (no dense forward), e.g. ``--frames 100 500``.
+4. ``warm_cache_dense_first``: a new process at ``--frames[1]``: dense twice, then saf3r twice. Its dense pays
    what any first forward in a process pays (CUDA module loading, cuBLAS/cuDNN handles, the allocator growing its
    pool); its saf3r's first/second is then what saf3r itself adds in a new process.
-4. ``warm_cache_dense_first_flash``: the same with SDPA restricted to the flash and memory-efficient backends
+5. ``warm_cache_dense_first_flash``: the same with SDPA restricted to the flash and memory-efficient backends
    (``torch.nn.attention.sdpa_kernel``), which plan nothing per shape. A suspect of saf3r's own first-forward cost
    is the default cuDNN backend building one execution plan per new SDPA shape: saf3r calls SDPA at many shapes
-   (one per kept-key count and run width), dense at one. If saf3r's first/second is near 1 here and not in 3, that
+   (one per kept-key count and run width), dense at one. If saf3r's first/second is near 1 here and not in 4, that
    is it (the flash backend is slower per call, so this is a diagnosis, not a setting).
-5. ``warm_cache_dense_first_sparse_flash``: as 3, with only saf3r's own SDPA calls on kept keys restricted so
+6. ``warm_cache_dense_first_sparse_flash``: as 4, with only saf3r's own SDPA calls on kept keys restricted so
    (``SAF3R_SPARSE_SDPA=flash``, :mod:`saf3r_kernels.attend`): the model's frame attention keeps cuDNN. Its warm
-   (second) forward against 3's says what the setting costs once planned.
-6. ``warm_cache_dense_first_sparse_per_head``: as 3, with saf3r's SDPA calls on kept keys made one head at a time
+   (second) forward against 4's says what the setting costs once planned.
+7. ``warm_cache_dense_first_sparse_per_head``: as 4, with saf3r's SDPA calls on kept keys made one head at a time
    (``SAF3R_SPARSE_SDPA=per_head``): cuDNN kept, and planning as many shapes as the layer has kept-key counts, not
-   each times every run width. Against 3 and 5: whether fewer shapes is enough, at no loss in the warm forward.
-7. ``warm_cache_dense_first_sparse_per_head_avoid_recompile``: as 6, with torch's
+   each times every run width. Against 4 and 6: whether fewer shapes is enough, at no loss in the warm forward.
+8. ``warm_cache_dense_first_sparse_per_head_avoid_recompile``: as 7, with torch's
    ``TORCH_CUDNN_SDPA_AVOID_RECOMPILE=1`` (:data:`AVOID_RECOMPILE`): the per-head calls on BSHD views
    (``saf3r_kernels.attend.one_head``) then plan once per power-of-two class of kept-key counts, not per count.
 
@@ -63,6 +65,7 @@ of two, for SDPA calls whose q, k, v and output are BSHD in memory; read once pe
 PROCESSES = (  # name, at the first S (else the second), forward order, SDPA backends, $SAF3R_SPARSE_SDPA, more env
     ("empty_cache", True, "saf3r,dense", "default", "default", {}),
     ("warm_cache_new_s", False, "saf3r,dense", "default", "default", {}),
+    ("warm_cache_saf3r_only", False, "saf3r", "default", "default", {}),
     ("warm_cache_dense_first", False, "dense,saf3r", "default", "default", {}),
     ("warm_cache_dense_first_flash", False, "dense,saf3r", "flash", "default", {}),
     ("warm_cache_dense_first_sparse_flash", False, "dense,saf3r", "default", "flash", {}),

@@ -1,4 +1,4 @@
-"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the seven processes run, each in its order and
+"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the eight processes run, each in its order and
 SDPA setting, and the report holds every first/second forward."""
 import json
 import subprocess
@@ -20,6 +20,7 @@ def test_cold_start_cpu_smoke(tmp_path):
     runs = json.loads(out.read_text())["models"]["vggt"]
     expected = {"empty_cache": ("saf3r,dense", "default", "default", 2),
                 "warm_cache_new_s": ("saf3r,dense", "default", "default", 3),
+                "warm_cache_saf3r_only": ("saf3r", "default", "default", 3),
                 "warm_cache_dense_first": ("dense,saf3r", "default", "default", 3),
                 "warm_cache_dense_first_flash": ("dense,saf3r", "flash", "default", 3),
                 "warm_cache_dense_first_sparse_flash": ("dense,saf3r", "default", "flash", 3),
@@ -30,7 +31,7 @@ def test_cold_start_cpu_smoke(tmp_path):
         assert (run["order"], run["sdpa"], run["sparse_sdpa"], run["frames"]) == (order, sdpa, sparse_sdpa, frames), \
             name
         assert list(k for k in run if k in ("saf3r", "dense")) == order.split(","), name
-        for label in ("saf3r", "dense"):
+        for label in order.split(","):
             assert run[label]["first"]["host_s"] > 0 and run[label]["first_over_second"] > 0
             assert 1 <= run[label]["sdpa_shapes"] <= run[label]["sdpa_calls"], name
             # every forward's time by region: the regions add up to the forward, and only saf3r parks
@@ -43,7 +44,8 @@ def test_cold_start_cpu_smoke(tmp_path):
                 covered = sum(seconds for region, seconds in regions.items() if region not in ("dino_index", "park"))
                 assert covered == pytest.approx(run[label][forward]["event_s"]), name
             assert set(run[label]["first_minus_second_by_region_s"]) == set(run[label]["first"]["regions_s"])
-        assert run["dense"]["sdpa_shapes"] == 3, name  # the DINO encoder's, frame and global attention's shapes
+        if "dense" in run:
+            assert run["dense"]["sdpa_shapes"] == 3, name  # the DINO encoder's, frame and global attention's shapes
     # one call per head for the kernels' kept keys: more calls, no more shapes on this one-stride profile
     per_head, batched = runs["warm_cache_dense_first_sparse_per_head"]["saf3r"], runs["warm_cache_dense_first"]["saf3r"]
     assert per_head["sdpa_calls"] > batched["sdpa_calls"] and per_head["sdpa_shapes"] <= batched["sdpa_shapes"]
