@@ -60,3 +60,19 @@ def test_cli_writes_json_and_refuses_bad_input(tmp_path):
     dense_only.write_text(json.dumps(document(DENSE)))
     proc = subprocess.run([sys.executable, script, str(dense_only)], capture_output=True, text=True)
     assert proc.returncode == 2 and "no model has a dense and a saf3r run" in proc.stderr
+
+
+COMMITTED = sorted((ROOT / "benchmarks" / "results").glob("*-bound/speedup_bound*.json"))
+
+
+@pytest.mark.parametrize("path", COMMITTED, ids=lambda p: f"{p.parent.name}/{p.name}")
+def test_a_committed_bound_is_what_its_committed_runs_give(path):
+    """BENCHMARKS.md's bound tables are the script's arithmetic on the committed run JSON it names: recomputed from
+    those files with the same targets, every row is the committed one."""
+    committed = json.loads(path.read_text())
+    documents = [json.loads((ROOT / name).read_text()) for name in committed["inputs"]]
+    targets = {row["model"]: row["target"] for row in committed["rows"] if row["target"] is not None}
+    rows = speedup_bound.bound_rows(documents, targets)
+    assert len(rows) == len(committed["rows"]) > 0
+    for row, expected in zip(rows, committed["rows"]):
+        assert row == pytest.approx(expected), (path.name, expected.get("model"), expected.get("config"))
