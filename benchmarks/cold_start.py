@@ -82,7 +82,7 @@ def child(args) -> dict:
     import saf3r_adapters as saf3r
     from bench_env import random_model
     from saf3r_adapters.running.inference import resolve_profile
-    from e2e_bench import Clock, SpanTimer, index_functions, region_modules
+    from e2e_bench import INSIDE_GLOBAL_ATTENTION, Clock, SpanTimer, index_functions, region_modules, untimed_seconds
     from saf3r_kernels.attend import sparse_sdpa_choice
     from saf3r_kernels.context import KernelContext
 
@@ -131,9 +131,7 @@ def child(args) -> dict:
         host_s = time.perf_counter() - host
         regions = timer.totals()
         event_s = start.elapsed_time(end) / 1e3 if cuda else host_s
-        # the index builders and park run inside the global-attention modules: not counted twice
-        regions["other"] = event_s - sum(seconds for region, seconds in regions.items()
-                                         if region not in ("dino_index", "park"))
+        regions["other"] = untimed_seconds(event_s, regions, (*INSIDE_GLOBAL_ATTENTION, "park"))  # park: inside too
         return {"event_s": event_s, "host_s": host_s, "regions_s": regions}
 
     backends = nullcontext()

@@ -270,13 +270,25 @@ def measure(model, adapter, profile, frames: int, image_hw, args, timer: SpanTim
         record["peak_reserved_bytes"] = torch.cuda.max_memory_reserved(device)
     median = sorted(range(repeats), key=seconds.__getitem__)[(repeats - 1) // 2]
     regions = totals[median]
+    other_s = untimed_seconds(seconds[median], regions)
     record.update(seconds=seconds, latency_s=seconds[median], global_attention_s=regions.pop("global_attention"))
     record["global_share"] = record["global_attention_s"] / record["latency_s"]
     record["non_global_s"] = record["latency_s"] - record["global_attention_s"]
     record["dino_index_s"] = regions.pop("dino_index")
     record["regions_s"] = regions
-    record["other_s"] = record["non_global_s"] - sum(regions.values())
+    record["other_s"] = other_s
     return record
+
+
+INSIDE_GLOBAL_ATTENTION = ("dino_index",)
+"""Timed regions that run inside the global-attention modules (their time is part of ``global_attention``)."""
+
+
+def untimed_seconds(latency_s: float, totals: dict[str, float], inside=INSIDE_GLOBAL_ATTENTION) -> float:
+    """The part of a forward's ``latency_s`` in none of the timed regions (``totals``, :meth:`SpanTimer.totals`),
+    the regions in ``inside`` not counted twice: the global blocks' norms and MLPs, token preparation, output
+    assembly."""
+    return latency_s - sum(seconds for region, seconds in totals.items() if region not in inside)
 
 
 def qk_prep_that_runs(mode: str, device: torch.device) -> str:
