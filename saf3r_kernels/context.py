@@ -29,7 +29,7 @@ class ParkedTensors(dict):
             device, moved = self._parked.pop(key)
             parts = tuple(self.restore(part, device) if was_moved else part
                           for part, was_moved in zip(_parts(self[key]), moved))
-            self[key] = parts if isinstance(self[key], tuple) else parts[0]
+            self[key] = _shaped_like(self[key], parts)
         return self[key]
 
     def park(self) -> None:
@@ -45,7 +45,7 @@ class ParkedTensors(dict):
             host = self._host.get(key)
             if host is None:
                 host_parts = tuple(self._copy_to_host(part) if move else part for part, move in zip(parts, moved))
-                host = self._host[key] = host_parts if isinstance(value, tuple) else host_parts[0]
+                host = self._host[key] = _shaped_like(value, host_parts)
             self._parked[key] = (next(part.device for part, move in zip(parts, moved) if move), moved)
             self[key] = host
 
@@ -74,7 +74,13 @@ class ParkedTensors(dict):
 
 
 def _parts(value) -> tuple:
+    """A stored value as a tuple of its parts: a tensor is one part."""
     return value if isinstance(value, tuple) else (value,)
+
+
+def _shaped_like(value, parts: tuple):
+    """``parts`` stored the way ``value`` is: a tuple, or its one part (the inverse of :func:`_parts`)."""
+    return parts if isinstance(value, tuple) else parts[0]
 
 
 class KernelContext:
