@@ -81,12 +81,13 @@ def _to_e4m3(x, INTERPRET: tl.constexpr):
 
 
 # Lengths and the strides that grow with them are not specialized on (Triton would compile a variant per divisibility
-# by 16, so a new S could compile again).
+# by 16, so a new S could compile again), nor is H (the heads of the run handed over, 1 to 16 by the head chunk);
+# the strides that can pass 2**31 are int64 at every S (Triton types an integer by its value).
 @triton.jit(do_not_specialize=["L", "blocks", "stride_xb", "stride_xh", "stride_xn", "stride_ob", "stride_on",
-                               "stride_od"])
+                               "stride_od", "H"])
 def _quantize_kernel(
     X, Mean, ChannelScale, Out, RowScale,
-    stride_xb, stride_xh, stride_xn, stride_ob, stride_on, stride_od,
+    stride_xb: tl.int64, stride_xh: tl.int64, stride_xn, stride_ob: tl.int64, stride_on, stride_od,
     H, L, blocks, extra_scale,
     D: tl.constexpr, BR: tl.constexpr, SMOOTH: tl.constexpr, PER_CHANNEL: tl.constexpr, INT8: tl.constexpr,
     INTERPRET: tl.constexpr,

@@ -95,15 +95,19 @@ def _store_rows(O, acc, l_i, b, h, rows, row_ok, stride_ob, stride_oh, stride_on
              out.to(O.dtype.element_ty), mask=row_ok[:, None])
 
 
-# Triton specializes integer arguments on divisibility by 16, i.e. compiles a variant per pattern. The counts that
-# change with the frame count are loop bounds, where that gains nothing: they are not specialized, so a new S never
-# recompiles. Strides keep it (vectorized loads and stores): q/k/v strides are multiples of D, and the index's rows
-# are padded to a multiple of 16 entries (per_frame_topk), so their pattern never changes.
-@triton.jit(do_not_specialize=["num_extra", "num_tiles"])
+# Triton specializes integer arguments on divisibility by 16 and on being 1, i.e. compiles a variant per pattern. The
+# counts that change with the frame count are loop bounds, where that gains nothing: they are not specialized, so a new
+# S never recompiles. Nor is H, the heads of the run handed over: a patch hands runs of 1 to 16 heads, as many as its
+# head chunk holds, and the chunk shrinks as S grows. Strides keep it (vectorized loads and stores): q/k/v strides are
+# multiples of D, and the index's rows are padded to a multiple of 16 entries (per_frame_topk), so their pattern never
+# changes. The strides that can pass 2**31 (batch strides, q's and k's head strides, the index's batch stride) are int64
+# at every S: Triton types an integer by its value, int32 below 2**31 and int64 above, so DA3-Giant's v batch stride
+# N·3·H·D (2.24e9 at 500 frames) compiled the kernel again (benchmarks/kernel_compile.py checks both).
+@triton.jit(do_not_specialize=["num_extra", "num_tiles", "H"])
 def _tile_attention_kernel(
     Q, K, V, O,
-    stride_qb, stride_qh, stride_qn, stride_kb, stride_kh, stride_kn,
-    stride_vb, stride_vh, stride_vn, stride_ob, stride_oh, stride_on,
+    stride_qb: tl.int64, stride_qh: tl.int64, stride_qn, stride_kb: tl.int64, stride_kh: tl.int64, stride_kn,
+    stride_vb: tl.int64, stride_vh, stride_vn, stride_ob: tl.int64, stride_oh, stride_on,
     TileRows, ListStart, ListStop, Keys, Extra,
     num_extra, num_tiles, H, qk_scale,
     D: tl.constexpr, BM: tl.constexpr, BN: tl.constexpr, DOT_PRECISION: tl.constexpr,
@@ -232,11 +236,12 @@ def _shared_keys_step(q, acc, m_i, l_i, K, V, k_base, v_base, stride_kn, stride_
     return acc, m_i, l_i
 
 
-@triton.jit(do_not_specialize=["num_extra", "num_frames"])
+@triton.jit(do_not_specialize=["num_extra", "num_frames", "H"])
 def _query_attention_kernel(
     Q, K, V, O, Index,
-    stride_qb, stride_qh, stride_qn, stride_kb, stride_kh, stride_kn,
-    stride_vb, stride_vh, stride_vn, stride_ob, stride_oh, stride_on, stride_ib, stride_iq,
+    stride_qb: tl.int64, stride_qh: tl.int64, stride_qn, stride_kb: tl.int64, stride_kh: tl.int64, stride_kn,
+    stride_vb: tl.int64, stride_vh, stride_vn, stride_ob: tl.int64, stride_oh, stride_on,
+    stride_ib: tl.int64, stride_iq,
     TileRows, Extra, num_extra, H, P, frame_len, frame_skip, num_frames, topk, qk_scale,
     D: tl.constexpr, BM: tl.constexpr, J: tl.constexpr, BN: tl.constexpr, SHARED: tl.constexpr,
     UNION: tl.constexpr, KP: tl.constexpr, FRAMES: tl.constexpr, DOT_PRECISION: tl.constexpr,
@@ -346,7 +351,7 @@ def query_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, out: torc
 @triton.jit(do_not_specialize=["num_queries"])
 def _per_frame_topk_kernel(
     Qf, Kf, Out,
-    stride_qb, stride_qn, stride_kb, stride_kn, stride_ob, stride_on, stride_of,
+    stride_qb: tl.int64, stride_qn, stride_kb: tl.int64, stride_kn, stride_ob: tl.int64, stride_on, stride_of,
     num_queries, P, frame_len, frame_skip, C,
     TOPK: tl.constexpr, KP: tl.constexpr, BC: tl.constexpr, BM: tl.constexpr, BN: tl.constexpr,
     DOT_PRECISION: tl.constexpr,

@@ -31,11 +31,13 @@ def _rotate_half(x0, x1, Cos, Sin, pos, cols, ok, stride_t, D4: tl.constexpr):
     return x0 * c0 - x1 * s0, x1 * c1 + x0 * s1
 
 
-# Sizes that grow with S are not specialized on (Triton would compile a variant per divisibility by 16).
+# Sizes that grow with S are not specialized on (Triton would compile a variant per divisibility by 16), and the
+# strides that can pass 2**31 are int64 at every S (Triton types an integer by its value: int32, then int64).
 @triton.jit(do_not_specialize=["stride_xb", "stride_ob", "stride_oh", "stride_pb", "H", "N", "row_blocks"])
 def _norm_rope_kernel(
     X, Out, W, Bias, Cos, Sin, Pos,
-    stride_xb, stride_xh, stride_xn, stride_ob, stride_oh, stride_on, stride_pb, stride_pn, stride_t,
+    stride_xb: tl.int64, stride_xh: tl.int64, stride_xn, stride_ob: tl.int64, stride_oh: tl.int64, stride_on,
+    stride_pb, stride_pn, stride_t,
     H, N, row_blocks, eps,
     D4: tl.constexpr, BN: tl.constexpr, NORM: tl.constexpr, WEIGHT: tl.constexpr, BIAS: tl.constexpr,
     ROPE: tl.constexpr,

@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import torch
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "benchmarks" / "kernel_compile.py"
@@ -59,8 +60,10 @@ def test_every_launch_compiles_for_hopper_once_for_every_frame_count(tmp_path):
     # its int32 scores become fp32 by the magic add, not a conversion a score beside the exponential's MUFU.EX2
     special = rows[0]["special_ops"]
     assert special.get("MUFU.EX2", 0) >= 32 and not any(op.startswith("I2FP") for op in special), special
+    assert result["head_runs"] == [1, 3, 16]
     for row in result["kernels"]:
         assert row["frames"] == [2, 3, 4, 16], row
+        assert row["heads"] == [1, 3, 16], row  # the run width a patch's head chunk gives compiles nothing new
         assert 0 <= row["shared_bytes"] <= result["shared_memory_limit"], row
         assert row["compile_s"] > 0
         assert 0 < row["registers"] <= 255 and row["stack_bytes"] >= 0 and row["blocks_per_sm"] >= 1, row
@@ -92,6 +95,44 @@ def test_a_kernel_specialized_by_the_frame_count_is_named():
         "compiles again",
     ]
     assert module.frame_dependent(rows[2:], [2, 4]) == []
+
+
+def test_a_kernel_specialized_by_the_heads_of_its_run_is_named():
+    module = _load_script()
+    rows = [{"kernel": "_query_attention_kernel", "paths": ["dino/a"], "frames": [2, 4], "heads": [1]},
+            {"kernel": "_query_attention_kernel", "paths": ["dino/a"], "frames": [2, 4], "heads": [3, 16]},
+            {"kernel": "_norm_rope_kernel", "paths": ["qk/a"], "frames": [2, 4], "heads": [1, 3, 16]}]
+    assert module.frame_dependent(rows, [2, 4], (1, 3, 16)) == [
+        "_query_attention_kernel (dino/a): specialized this way on runs of [1] heads only, of [1, 3, 16]: the head "
+        "chunk shrinks as S grows, so a new S compiles again",
+        "_query_attention_kernel (dino/a): specialized this way on runs of [3, 16] heads only, of [1, 3, 16]: the "
+        "head chunk shrinks as S grows, so a new S compiles again",
+    ]
+    assert module.frame_dependent(rows[2:], [2, 4], (1, 3, 16)) == []
+
+
+def test_an_argument_that_passes_two_to_the_31_before_max_frames_must_be_int64():
+    import triton
+    import triton.language as tl
+    from triton.compiler import make_backend
+
+    module = _load_script()
+
+    @triton.jit
+    def probe(X, stride_batch, stride_batch_int64: tl.int64, count, patches, BLOCK: tl.constexpr):
+        tl.store(X + tl.arange(0, BLOCK), stride_batch + stride_batch_int64 + count + patches)
+
+    backend = make_backend(module.HOPPER)
+    x = torch.zeros(16)
+    # At 17 frames: both strides grow with S and reach 2**31 by 2048 frames (160,000 · (2048/17)² ≈ 2.3e9), the
+    # count grows but stays below it (1,600 · 14,513 ≈ 2.3e7), the patches are the same at every S.
+    with module.recorded_launches(backend) as launches:
+        probe[(1,)](x, 160_000, 160_000, 1_600, 1_036, BLOCK=16)
+    earlier = [{"stride_batch": 16_000, "stride_batch_int64": 16_000, "count": 160, "patches": 1_036}]
+    assert module.int32_overflows("probe/path", launches[0], 17, earlier, backend) == [
+        "probe (probe/path): stride_batch passes 2**31 before 2048 frames, and its type changes with it: a new S "
+        "compiles again (annotate it tl.int64)"]
+    assert module.int32_overflows("probe/path", launches[0], 17, [], backend) == []  # one S: nothing grows
 
 
 def test_frame_counts_below_two_are_refused(tmp_path):
