@@ -1,6 +1,6 @@
 """Cold-process cost of saf3r's kernels: what a user's first forward pays, in fresh processes.
 
-Per model, eight child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
+Per model, nine child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
 
 1. ``empty_cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
    then dense twice.
@@ -24,6 +24,11 @@ Per model, eight child processes (or those `--processes` names) share one Triton
 8. ``warm_cache_dense_first_sparse_per_head_avoid_recompile``: as 7, with torch's
    ``TORCH_CUDNN_SDPA_AVOID_RECOMPILE=1`` (:data:`AVOID_RECOMPILE`): the per-head calls on BSHD views
    (``saf3r_kernels.attend.one_head``) then plan once per power-of-two class of kept-key counts, not per count.
+9. ``warm_cache_saf3r_only_host_register``: as 3, with the pinned host allocator set to page-lock by
+   ``cudaHostRegister`` over memory that 8 threads touch first (:data:`HOST_REGISTER`, appended to any
+   ``PYTORCH_CUDA_ALLOC_CONF``), instead of ``cudaHostAlloc``: the first ``park`` of a process allocates the parked
+   index's pinned memory (2–2.5 GB at 500 frames, a power-of-two block above it), 0.7–1.1 s of run 17's first
+   forwards at 500 frames; its ``park`` against 3's says whether the setting pays.
 
 Reported per process and configuration: the first and second forward's latency (CUDA events, after a
 synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; each forward's time
@@ -62,6 +67,16 @@ AVOID_RECOMPILE = {"TORCH_CUDNN_SDPA_AVOID_RECOMPILE": "1"}
 """torch's opt-in (pytorch/pytorch#155958, experimental): cuDNN plans keyed on sequence lengths rounded up to powers
 of two, for SDPA calls whose q, k, v and output are BSHD in memory; read once per process, at its first such call."""
 
+HOST_REGISTER = "pinned_use_cuda_host_register:True,pinned_num_register_threads:8"
+"""torch's pinned-allocator settings (``PYTORCH_CUDA_ALLOC_CONF``): ``malloc``, pages touched by 8 threads, then
+``cudaHostRegister``, for every pinned block it allocates."""
+
+
+def with_host_register(conf: str | None) -> str:
+    """``PYTORCH_CUDA_ALLOC_CONF`` with :data:`HOST_REGISTER` appended (the user's own settings kept)."""
+    return f"{conf},{HOST_REGISTER}" if conf else HOST_REGISTER
+
+
 PROCESSES = (  # name, at the first S (else the second), forward order, SDPA backends, $SAF3R_SPARSE_SDPA, more env
     ("empty_cache", True, "saf3r,dense", "default", "default", {}),
     ("warm_cache_new_s", False, "saf3r,dense", "default", "default", {}),
@@ -72,6 +87,8 @@ PROCESSES = (  # name, at the first S (else the second), forward order, SDPA bac
     ("warm_cache_dense_first_sparse_per_head", False, "dense,saf3r", "default", "per_head", {}),
     ("warm_cache_dense_first_sparse_per_head_avoid_recompile", False, "dense,saf3r", "default", "per_head",
      AVOID_RECOMPILE),
+    ("warm_cache_saf3r_only_host_register", False, "saf3r", "default", "default",
+     {"PYTORCH_CUDA_ALLOC_CONF": with_host_register(os.environ.get("PYTORCH_CUDA_ALLOC_CONF"))}),
 )
 
 
