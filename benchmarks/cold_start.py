@@ -1,6 +1,6 @@
 """Cold-process cost of saf3r's kernels: what a user's first forward pays, in fresh processes.
 
-Per model, nine child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
+Per model, ten child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
 
 1. ``empty_cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
    then dense twice.
@@ -25,10 +25,13 @@ Per model, nine child processes (or those `--processes` names) share one Triton 
    ``TORCH_CUDNN_SDPA_AVOID_RECOMPILE=1`` (:data:`AVOID_RECOMPILE`): the per-head calls on BSHD views
    (``saf3r_kernels.attend.one_head``) then plan once per power-of-two class of kept-key counts, not per count.
 9. ``warm_cache_saf3r_only_host_register``: as 3, with the pinned host allocator set to page-lock by
-   ``cudaHostRegister`` over memory that 8 threads touch first (:data:`HOST_REGISTER`, appended to any
-   ``PYTORCH_CUDA_ALLOC_CONF``), instead of ``cudaHostAlloc``: the first ``park`` of a process allocates the parked
-   index's pinned memory (2–2.5 GB at 500 frames, a power-of-two block above it), 0.7–1.1 s of run 17's first
-   forwards at 500 frames; its ``park`` against 3's says whether the setting pays.
+   ``cudaHostRegister`` over memory that 8 threads touch first (``saf3r_kernels.pinned.HOST_REGISTER``) through
+   ``PYTORCH_CUDA_ALLOC_CONF`` (appended to the user's), instead of ``cudaHostAlloc``: the first ``park`` of a process
+   allocates the parked index's pinned memory (2–2.5 GB at 500 frames). Run 18 measured it against 3 when saf3r
+   left torch's default; saf3r now sets the same itself at its first park (``saf3r_kernels.pinned``), so against 3
+   this says whether saf3r's runtime setting does what the environment's does.
+10. ``warm_cache_saf3r_only_cuda_host_alloc``: as 3 with ``SAF3R_PINNED_HOST_REGISTER=0``: torch's default pinned
+   allocator, what 3 was before saf3r set it.
 
 Reported per process and configuration: the first and second forward's latency (CUDA events, after a
 synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; each forward's time
@@ -62,20 +65,13 @@ import time
 from contextlib import nullcontext
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from saf3r_kernels.pinned import OPT_OUT, with_host_register  # noqa: E402
+
 
 AVOID_RECOMPILE = {"TORCH_CUDNN_SDPA_AVOID_RECOMPILE": "1"}
 """torch's opt-in (pytorch/pytorch#155958, experimental): cuDNN plans keyed on sequence lengths rounded up to powers
 of two, for SDPA calls whose q, k, v and output are BSHD in memory; read once per process, at its first such call."""
-
-HOST_REGISTER = "pinned_use_cuda_host_register:True,pinned_num_register_threads:8"
-"""torch's pinned-allocator settings (``PYTORCH_CUDA_ALLOC_CONF``): ``malloc``, pages touched by 8 threads, then
-``cudaHostRegister``, for every pinned block it allocates."""
-
-
-def with_host_register(conf: str | None) -> str:
-    """``PYTORCH_CUDA_ALLOC_CONF`` with :data:`HOST_REGISTER` appended (the user's own settings kept)."""
-    return f"{conf},{HOST_REGISTER}" if conf else HOST_REGISTER
-
 
 PROCESSES = (  # name, at the first S (else the second), forward order, SDPA backends, $SAF3R_SPARSE_SDPA, more env
     ("empty_cache", True, "saf3r,dense", "default", "default", {}),
@@ -89,6 +85,7 @@ PROCESSES = (  # name, at the first S (else the second), forward order, SDPA bac
      AVOID_RECOMPILE),
     ("warm_cache_saf3r_only_host_register", False, "saf3r", "default", "default",
      {"PYTORCH_CUDA_ALLOC_CONF": with_host_register(os.environ.get("PYTORCH_CUDA_ALLOC_CONF"))}),
+    ("warm_cache_saf3r_only_cuda_host_alloc", False, "saf3r", "default", "default", {OPT_OUT: "0"}),
 )
 
 

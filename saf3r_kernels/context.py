@@ -5,6 +5,7 @@ from typing import Callable, Hashable
 
 import torch
 
+from . import pinned
 from .layout import TokenLayout
 
 
@@ -50,6 +51,8 @@ class ParkedTensors(dict):
             self[key] = host
 
     def _copy_to_host(self, value: torch.Tensor) -> torch.Tensor:
+        if value.is_cuda:
+            pinned.use_host_register()  # before the process's first pinned block (saf3r_kernels.pinned says why)
         host = self.host_buffer(value)
         host.copy_(value, non_blocking=True)
         return host

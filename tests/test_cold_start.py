@@ -1,4 +1,4 @@
-"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the nine processes run, each in its order and
+"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the ten processes run, each in its order and
 SDPA setting, and the report holds every first/second forward."""
 import json
 import subprocess
@@ -26,7 +26,8 @@ def test_cold_start_cpu_smoke(tmp_path):
                 "warm_cache_dense_first_sparse_flash": ("dense,saf3r", "default", "flash", 3),
                 "warm_cache_dense_first_sparse_per_head": ("dense,saf3r", "default", "per_head", 3),
                 "warm_cache_dense_first_sparse_per_head_avoid_recompile": ("dense,saf3r", "default", "per_head", 3),
-                "warm_cache_saf3r_only_host_register": ("saf3r", "default", "default", 3)}
+                "warm_cache_saf3r_only_host_register": ("saf3r", "default", "default", 3),
+                "warm_cache_saf3r_only_cuda_host_alloc": ("saf3r", "default", "default", 3)}
     for name, (order, sdpa, sparse_sdpa, frames) in expected.items():
         run = runs[name]
         assert (run["order"], run["sdpa"], run["sparse_sdpa"], run["frames"]) == (order, sdpa, sparse_sdpa, frames), \
@@ -60,17 +61,7 @@ def test_cold_start_cpu_smoke(tmp_path):
     assert "compile_overhead_s" in runs
     conf = runs["warm_cache_saf3r_only_host_register"]["env"]["PYTORCH_CUDA_ALLOC_CONF"]
     assert conf.endswith("pinned_use_cuda_host_register:True,pinned_num_register_threads:8")
-
-
-def test_host_register_keeps_the_users_allocator_settings():
-    sys.path.insert(0, str(ROOT / "benchmarks"))
-    try:
-        import cold_start
-    finally:
-        sys.path.remove(str(ROOT / "benchmarks"))
-    assert cold_start.with_host_register(None) == cold_start.HOST_REGISTER
-    assert cold_start.with_host_register("expandable_segments:True") == (
-        "expandable_segments:True,pinned_use_cuda_host_register:True,pinned_num_register_threads:8")
+    assert runs["warm_cache_saf3r_only_cuda_host_alloc"]["env"] == {"SAF3R_PINNED_HOST_REGISTER": "0"}
 
 
 def test_cold_start_runs_only_the_processes_named(tmp_path):
