@@ -3,7 +3,7 @@
 Why: a process's first park allocates the parked DINO index's pinned memory (2–2.5 GB at 500 frames, a power-of-two
 block above it). With torch's default, ``cudaHostAlloc``, that took 0.49–0.84 s of a new process's first forward at
 500 frames on an H100; with ``malloc``, pages touched by 8 threads, then ``cudaHostRegister``, 0.00–0.19 s, which
-brought every model's new process within 1.1× of its warm forward (BENCHMARKS.md, run 18, measured with the setting
+brought every model's new process within 1.09× of its warm forward (BENCHMARKS.md, run 18, measured with the setting
 in ``PYTORCH_CUDA_ALLOC_CONF``). So the first park of a process turns it on (:func:`use_host_register`), unless the
 user's ``PYTORCH_CUDA_ALLOC_CONF`` (or ``PYTORCH_ALLOC_CONF``) already says how pinned memory is allocated, or
 ``SAF3R_PINNED_HOST_REGISTER=0`` keeps torch's default.

@@ -74,3 +74,13 @@ def test_only_parking_a_cuda_tensor_sets_it(applied, monkeypatch):
     monkeypatch.setattr(torch.Tensor, "is_cuda", property(lambda self: True))
     store._copy_to_host(cuda_like)
     assert applied == ["pinned_use_cuda_host_register:True,pinned_num_register_threads:8"]
+
+
+def test_a_bad_opt_out_value_fails_at_patch_time(applied, monkeypatch, toy_registry, toy_model):
+    import saf3r_adapters as saf3r
+    from saf3r_adapters import Saf3rError
+
+    monkeypatch.setenv(pinned.OPT_OUT, "yes")
+    with pytest.raises(Saf3rError, match=r"^SAF3R_PINNED_HOST_REGISTER='yes': expected 0 or 1$"):
+        saf3r.patch(toy_model, "dense")
+    assert not any("forward" in m.__dict__ for m in toy_model.modules())  # nothing left patched
