@@ -65,8 +65,7 @@ import time
 from contextlib import nullcontext
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from saf3r_kernels.pinned import OPT_OUT, with_host_register  # noqa: E402
+from saf3r_kernels.pinned import OPT_OUT, with_host_register
 
 
 AVOID_RECOMPILE = {"TORCH_CUDNN_SDPA_AVOID_RECOMPILE": "1"}

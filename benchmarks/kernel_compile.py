@@ -82,6 +82,13 @@ DINO_SPECS = {
 }
 
 
+@functools.lru_cache(maxsize=None)
+def binder_of(fn, backend):
+    """Triton's binder of kernel ``fn`` for ``backend`` (arguments → bound params, specialization, options), made
+    once: the recorder and :func:`int32_overflows` bind thousands of launches of a handful of kernels."""
+    return triton_jit.create_function_from_signature(fn.signature, fn.params, backend)
+
+
 @contextmanager
 def recorded_launches(backend):
     """Replace Triton's launch by a recorder: ``(kernel, its launch options, bound args, specialization, options)``
@@ -89,8 +96,7 @@ def recorded_launches(backend):
     launches, run = [], triton_jit.JITFunction.run
 
     def record(self, *args, grid, warmup, **kwargs):
-        binder = triton_jit.create_function_from_signature(self.signature, self.params, backend)
-        launches.append((self, kwargs, *binder(*args, **kwargs)))
+        launches.append((self, kwargs, *binder_of(self, backend)(*args, **kwargs)))
 
     triton_jit.JITFunction.run = record
     try:
@@ -220,7 +226,7 @@ def int32_overflows(label: str, launch: tuple, frames: int, earlier: list[dict],
              and value * (max_frames / frames) ** 2 >= 2 ** 31]
     if not grows:
         return []
-    binder = triton_jit.create_function_from_signature(fn.signature, fn.params, backend)
+    binder = binder_of(fn, backend)
     lines = []
     for name in grows:
         grown = bound[name] + (2 ** 31 // 16 + 1) * 16
