@@ -367,6 +367,7 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
         log(f"[{name}] compiled {entry['compiled']['modules']} modules of {', '.join(entry['compiled']['regions'])} "
             f"({args.compile_backend}, dynamic shapes; the warm-ups pay the compile)")
     timer = SpanTimer(Clock(device))
+    user_env = {name: os.environ.get(name) for name in ("SAF3R_QK_PREP", "SAF3R_SPARSE_SDPA")}
     for region, modules in region_modules(adapter, model).items():
         timer.time_modules(region, modules)
     layout = probe_layout(model, adapter, image_hw, args)
@@ -424,8 +425,11 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
                 write_json(args.out, results)
     finally:
         timer.remove()
-        os.environ.pop("SAF3R_QK_PREP", None)
-        os.environ.pop("SAF3R_SPARSE_SDPA", None)
+        for name, value in user_env.items():  # as the caller had them
+            if value is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = value
         if lean_path is not None:
             lean_path.set(False)
 
@@ -589,12 +593,14 @@ def parse_args(argv=None):
                         help="the saf3r configurations' profiles: SPEC a path ({model} is replaced by the model "
                              "name), a built-in name or uniform:KIND,param=value; SPEC runs as the configuration "
                              f"saf3r, LABEL=SPEC as saf3r-LABEL, all in one process (default: {SEED_PROFILE})")
-    parser.add_argument("--qk-prep", nargs="+", default=[QK_PREPS[0]], choices=QK_PREPS,
+    parser.add_argument("--qk-prep", nargs="+", choices=QK_PREPS,
                         help="q/k preparation of the patched configurations (SAF3R_QK_PREP); several: each patched "
-                             "configuration once per mode, the later ones labelled LABEL+MODE")
-    parser.add_argument("--sparse-sdpa", nargs="+", default=[SPARSE_SDPA_CHOICES[0]], choices=SPARSE_SDPA_CHOICES,
+                             "configuration once per mode, the later ones labelled LABEL+MODE (default: "
+                             f"$SAF3R_QK_PREP, else {QK_PREPS[0]})")
+    parser.add_argument("--sparse-sdpa", nargs="+", choices=SPARSE_SDPA_CHOICES,
                         help="attention on the kept keys of the patched configurations (SAF3R_SPARSE_SDPA, e.g. "
-                             "8bit); several: as --qk-prep, labelled LABEL+MODE past the first")
+                             "8bit); several: as --qk-prep, labelled LABEL+MODE past the first (default: "
+                             f"$SAF3R_SPARSE_SDPA, else {SPARSE_SDPA_CHOICES[0]})")
     parser.add_argument("--sparsity", nargs="*", type=float, help="uniform-stride sparsity targets (default "
                         "0.90 0.95; none with --quick)")
     parser.add_argument("--backend", choices=["auto", "fast", "reference"],
@@ -652,6 +658,15 @@ def parse_args(argv=None):
         parser.error("--sparsity targets must be in (0, 1)")
     if args.repeats < 1:
         parser.error("--repeats must be >= 1")
+    # The environment's setting is the default (each patched forward sets the variable to its mode: a value the
+    # user exported must not be silently replaced by the first choice).
+    for option, variable, choices in (("qk_prep", "SAF3R_QK_PREP", QK_PREPS),
+                                      ("sparse_sdpa", "SAF3R_SPARSE_SDPA", SPARSE_SDPA_CHOICES)):
+        if getattr(args, option) is None:
+            value = os.environ.get(variable) or choices[0]
+            if value not in choices:
+                parser.error(f"{variable}={value!r}: expected one of {', '.join(choices)}")
+            setattr(args, option, [value])
     if len(set(args.qk_prep)) != len(args.qk_prep):
         parser.error("--qk-prep: each mode once")
     if len(set(args.sparse_sdpa)) != len(args.sparse_sdpa):

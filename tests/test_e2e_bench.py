@@ -215,3 +215,27 @@ def test_sparse_sdpa_modes_run_each_patched_configuration_once_per_mode(tmp_path
     assert all(r["status"] == "ok" for r in runs.values())
     bad = subprocess.run(cmd[:-1] + ["default"], capture_output=True, text=True, cwd=REPO, timeout=120)
     assert bad.returncode == 2 and "--sparse-sdpa: each mode once" in bad.stderr.strip().splitlines()[-1]
+
+
+@pytest.mark.parametrize("option, variable, value", [
+    ("sparse_sdpa", "SAF3R_SPARSE_SDPA", "flash"), ("qk_prep", "SAF3R_QK_PREP", "upstream")])
+def test_the_environments_mode_is_the_default_and_an_option_overrides_it(option, variable, value, monkeypatch):
+    """Each patched forward sets the variable to its configuration's mode, so a value the user exported (run 24
+    of BENCHMARKS.md timed ``default`` under ``SAF3R_SPARSE_SDPA=flash``) must be the options' default."""
+    base = ["--out", "x.json", "--device", "cpu"]
+    monkeypatch.delenv(variable, raising=False)
+    first = e2e_bench.parse_args(base)
+    assert getattr(first, option) != [value]
+    monkeypatch.setenv(variable, value)
+    assert getattr(e2e_bench.parse_args(base), option) == [value]
+    named = getattr(first, option)[0]
+    assert getattr(e2e_bench.parse_args(base + [f"--{option.replace('_', '-')}", named]), option) == [named]
+
+
+def test_a_bad_environment_mode_exits_2_with_one_line(monkeypatch, capsys):
+    monkeypatch.setenv("SAF3R_SPARSE_SDPA", "fast")
+    with pytest.raises(SystemExit) as exit_info:
+        e2e_bench.parse_args(["--out", "x.json", "--device", "cpu"])
+    assert exit_info.value.code == 2
+    assert capsys.readouterr().err.strip().splitlines()[-1].endswith(
+        "SAF3R_SPARSE_SDPA='fast': expected one of default, flash, per_head, 8bit")
