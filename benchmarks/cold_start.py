@@ -1,6 +1,6 @@
 """Cold-process cost of saf3r's kernels: what a user's first forward pays, in fresh processes.
 
-Per model, ten child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
+Per model, eleven child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
 
 1. ``empty_cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
    then dense twice.
@@ -32,6 +32,10 @@ Per model, ten child processes (or those `--processes` names) share one Triton c
    this says whether saf3r's runtime setting does what the environment's does.
 10. ``warm_cache_saf3r_only_cuda_host_alloc``: as 3 with ``SAF3R_PINNED_HOST_REGISTER=0``: torch's default pinned
    allocator, what 3 was before saf3r set it.
+11. ``warm_cache_saf3r_only_sparse_flash``: as 3 with ``SAF3R_SPARSE_SDPA=flash`` (6 without dense's forwards
+   first): at 500 frames a first forward at a new S pays about 0.8 s in global attention even in a process that
+   already ran saf3r at another S (runs 25, 26), where cuDNN's plans for saf3r's new shapes are the suspect; against
+   3 this is the first/second with none of them, and its second forward what flash costs warm.
 
 Reported per process and configuration: the first and second forward's latency (CUDA events, after a
 synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; each forward's time
@@ -85,6 +89,7 @@ PROCESSES = (  # name, at the first S (else the second), forward order, SDPA bac
     ("warm_cache_saf3r_only_host_register", False, "saf3r", "default", "default",
      {"PYTORCH_CUDA_ALLOC_CONF": with_host_register(os.environ.get("PYTORCH_CUDA_ALLOC_CONF"))}),
     ("warm_cache_saf3r_only_cuda_host_alloc", False, "saf3r", "default", "default", {OPT_OUT: "0"}),
+    ("warm_cache_saf3r_only_sparse_flash", False, "saf3r", "default", "flash", {}),
 )
 
 

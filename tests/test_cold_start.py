@@ -1,4 +1,4 @@
-"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the ten processes run, each in its order and
+"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the eleven processes run, each in its order and
 SDPA setting, and the report holds every first/second forward."""
 import json
 import subprocess
@@ -27,7 +27,8 @@ def test_cold_start_cpu_smoke(tmp_path):
                 "warm_cache_dense_first_sparse_per_head": ("dense,saf3r", "default", "per_head", 3),
                 "warm_cache_dense_first_sparse_per_head_avoid_recompile": ("dense,saf3r", "default", "per_head", 3),
                 "warm_cache_saf3r_only_host_register": ("saf3r", "default", "default", 3),
-                "warm_cache_saf3r_only_cuda_host_alloc": ("saf3r", "default", "default", 3)}
+                "warm_cache_saf3r_only_cuda_host_alloc": ("saf3r", "default", "default", 3),
+                "warm_cache_saf3r_only_sparse_flash": ("saf3r", "default", "flash", 3)}
     for name, (order, sdpa, sparse_sdpa, frames) in expected.items():
         run = runs[name]
         assert (run["order"], run["sdpa"], run["sparse_sdpa"], run["frames"]) == (order, sdpa, sparse_sdpa, frames), \

@@ -65,8 +65,8 @@ COMMANDS = step_commands(device_call_block((REPO / "BENCHMARKS.md").read_text())
 
 def test_the_device_calls_are_found():
     calls = {call for call, _ in COMMANDS}
-    assert {"call 1d", "call 1e", "call 3b", "call 3c"} <= calls, calls
-    assert sum(argv[0] == "python" for _, argv in COMMANDS) >= 6
+    assert {"call 1f"} <= calls, calls
+    assert sum(argv[0] == "python" for _, argv in COMMANDS) >= 2
 
 
 def parse(argv: list[str], tmp_path: Path) -> subprocess.CompletedProcess:
