@@ -259,16 +259,16 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
     block_mode = isinstance(spec, DinoTopK) and spec.mode == "block"
     row = {"kind": name, "spec": spec.label, "inputs": inputs, "frames": frames, "tokens": layout.num_tokens,
            "heads": heads}
-    union_tiles = fast.UNION_TILES
+    choice = {}  # this row's kernel, by the variable the kernels read; the caller's value is restored below
     if block_mode:
         row["schedule"] = BLOCK_KERNEL.get(name) or fast.block_kernel(spec, layout)
-        block = min(spec.block, layout.num_patches)  # this row's kernel; restored below
-        fast.UNION_TILES = (block,) if row["schedule"] == "union" else ()
+        choice["SAF3R_DINO_BLOCK_KERNEL"] = row["schedule"]
     if token_mode:
         row["schedule"] = TOKEN_SCHEDULE.get(name, fast.TOKEN_SCHEDULES[0])
         row["tile"] = fast.TOKEN_SCHEDULE_TILES[row["schedule"]]
-        previous_schedule = os.environ.get("SAF3R_DINO_SCHEDULE")
-        os.environ["SAF3R_DINO_SCHEDULE"] = row["schedule"]
+        choice["SAF3R_DINO_SCHEDULE"] = row["schedule"]
+    callers = {variable: os.environ.get(variable) for variable in choice}
+    os.environ.update(choice)
     try:
         if isinstance(spec, DinoTopK):
             row["index_s"] = timed(lambda: fast.dino_local_index(spec, q, k, KernelContext(layout)), max_reps=3)
@@ -309,13 +309,12 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
         row["error"] = f"{type(exc).__name__}: {(str(exc).splitlines() or [''])[0][:300]}"
         bench.record("kinds", row)
         return
-    finally:  # the schedule is this row's: later rows and the profile section run under the caller's
-        fast.UNION_TILES = union_tiles
-        if token_mode:
-            if previous_schedule is None:
-                os.environ.pop("SAF3R_DINO_SCHEDULE", None)
+    finally:  # the kernel is this row's: later rows and the profile section run under the caller's
+        for variable, value in callers.items():
+            if value is None:
+                os.environ.pop(variable, None)
             else:
-                os.environ["SAF3R_DINO_SCHEDULE"] = previous_schedule
+                os.environ[variable] = value
     flops = spec.flops(layout, HEAD_DIM) * heads
     ideal = flops / (dense["tflops"] * 1e12)
     row.update({"time_s": t, "time_per_head_s": t / heads, "kept_flops": flops, "tflops": flops / t / 1e12,

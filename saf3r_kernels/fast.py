@@ -231,16 +231,27 @@ blocks 2.2–3.6× faster than ``union`` (per head, 300 / 500 frames: 22.5 / 66.
 random q/k, 10.6 / 30.7 against 38.4 / 107.5 on planted), for lists of 0.6–3.5 GB per input built in 0.05–0.2 s."""
 
 
+BLOCK_KERNELS = ("auto", "union", "lists")
+"""``$SAF3R_DINO_BLOCK_KERNEL``: ``auto`` (a block of :data:`UNION_TILES` runs ``union``, any other ``lists``), or one
+of the two kernels for every block size. Both compute the same attention (up to the order of summation); the
+choice is kept for measuring one against the other."""
+
+
 def block_kernel(spec: DinoTopK, layout: TokenLayout) -> str:
-    """Which kernel block-mode ``spec`` runs on at ``layout``: ``"union"`` (a block of :data:`UNION_TILES` once
-    clamped to a frame) or ``"lists"``."""
+    """Which kernel block-mode ``spec`` runs on at ``layout``: ``"union"`` or ``"lists"``, by
+    ``$SAF3R_DINO_BLOCK_KERNEL`` (:data:`BLOCK_KERNELS`; default ``auto``)."""
+    choice = os.environ.get("SAF3R_DINO_BLOCK_KERNEL") or BLOCK_KERNELS[0]
+    if choice not in BLOCK_KERNELS:
+        raise ValueError(f"SAF3R_DINO_BLOCK_KERNEL={choice!r}: expected one of {', '.join(BLOCK_KERNELS)}")
+    if choice != "auto":
+        return choice
     return "union" if min(spec.block, layout.num_patches) in UNION_TILES else "lists"
 
 
 def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
     """Token mode: :func:`triton_dino.query_attention` straight from the per-frame index (exact per query, no
-    memory beyond the index). Block mode: the same kernel's ``union`` schedule for blocks of :data:`UNION_TILES`,
-    else :func:`triton_dino.tile_attention` over each block's union list."""
+    memory beyond the index). Block mode: the same kernel's ``union`` schedule or
+    :func:`triton_dino.tile_attention` over each block's union list, as :func:`block_kernel` says."""
     lay = ctx.layout
     out = torch.empty_like(v)
     special = ctx.keys("special", lambda: lay.special_index(q.device))

@@ -113,6 +113,24 @@ def test_an_unknown_token_schedule_is_one_clear_error(monkeypatch):
     assert fast.token_schedule() == "block_diagonal"
 
 
+def test_the_block_kernel_follows_its_variable_and_a_bad_one_is_one_clear_error(monkeypatch):
+    """``auto`` (unset) runs blocks of ``UNION_TILES`` on the union schedule and others on lists, after clamping
+    to a frame; ``union`` / ``lists`` name one kernel for every block size."""
+    from saf3r_kernels import fast
+
+    layout = TokenLayout(num_frames=2, grid=(4, 8))  # 32 patches a frame: a block of 64 clamps to 32
+    block16, block64 = (DinoTopK(topk=2, mode="block", block=b, source="qk") for b in (16, 64))
+    monkeypatch.delenv("SAF3R_DINO_BLOCK_KERNEL", raising=False)
+    assert fast.UNION_TILES == (16,)
+    assert (fast.block_kernel(block16, layout), fast.block_kernel(block64, layout)) == ("union", "lists")
+    for choice in ("union", "lists"):
+        monkeypatch.setenv("SAF3R_DINO_BLOCK_KERNEL", choice)
+        assert {fast.block_kernel(spec, layout) for spec in (block16, block64)} == {choice}
+    monkeypatch.setenv("SAF3R_DINO_BLOCK_KERNEL", "tiles")
+    with pytest.raises(ValueError, match="SAF3R_DINO_BLOCK_KERNEL='tiles': expected one of auto, union, lists"):
+        fast.block_kernel(block16, layout)
+
+
 def test_sparse_sdpa_choice_picks_the_backends_and_rejects_an_unknown_one(monkeypatch):
     """``flash`` turns cuDNN off for the kernels' SDPA calls (it plans per shape); ``per_head`` keeps it, one call per
     head; ``default`` leaves torch's choice."""
@@ -211,24 +229,18 @@ def _dino_case(spec, layout, dtype, heads=2, features=None):
     return _two_x(spec, layout, q, k, v, out, local_index=fast.dino_local_index(spec, q, k, ctx))
 
 
-def _with_schedule(schedule, case, *args):
-    """``case(*args)`` with ``$SAF3R_DINO_SCHEDULE`` set to ``schedule`` (``fast.token_schedule``)."""
-    os.environ["SAF3R_DINO_SCHEDULE"] = schedule
+def _with_env(variable: str, value: str, case, *args):
+    """``case(*args)`` with ``$variable`` set to ``value`` (the kernels' choices: ``SAF3R_DINO_SCHEDULE``,
+    ``SAF3R_DINO_BLOCK_KERNEL``), the caller's value restored."""
+    saved = os.environ.get(variable)
+    os.environ[variable] = value
     try:
         return case(*args)
     finally:
-        del os.environ["SAF3R_DINO_SCHEDULE"]
-
-
-def _with_union_tiles(tiles: tuple, case, *args):
-    """``case(*args)`` with ``fast.UNION_TILES`` set to ``tiles`` (which block sizes run the union schedule)."""
-    from saf3r_kernels import fast
-
-    saved, fast.UNION_TILES = fast.UNION_TILES, tiles
-    try:
-        return case(*args)
-    finally:
-        fast.UNION_TILES = saved
+        if saved is None:
+            del os.environ[variable]
+        else:
+            os.environ[variable] = saved
 
 
 def _block_union_builds_no_lists_case():
@@ -323,21 +335,23 @@ def _interpreter_cases():
                       lambda dtype=dtype, feats=feats: _dino_case(DinoTopK(topk=4), layout, dtype, features=feats),
                       "2x"))
         if dtype == torch.float32:  # the dispatch reaches the schedule (its kernel cases cover both dtypes)
-            cases.append((f"dino_shared_keys_schedule-{tag}", lambda dtype=dtype: _with_schedule(
-                "shared_keys", _dino_case, DinoTopK(topk=4, source="qk"), LAYOUTS["vggt_like"], dtype), "2x"))
+            cases.append((f"dino_shared_keys_schedule-{tag}", lambda dtype=dtype: _with_env(
+                "SAF3R_DINO_SCHEDULE", "shared_keys", _dino_case, DinoTopK(topk=4, source="qk"), LAYOUTS["vggt_like"], dtype), "2x"))
         big = TokenLayout(num_frames=2, grid=(10, 12), special_before=1)  # several query tiles per frame
         if dtype == torch.float32:  # 8x8 tiles through the dispatch: one full tile and one of 56 per frame
-            cases.append((f"dino_shared_keys_64_schedule-{tag}", lambda dtype=dtype: _with_schedule(
-                "shared_keys_64", _dino_case, DinoTopK(topk=4, source="qk"), big, dtype, 1), "2x"))
+            cases.append((f"dino_shared_keys_64_schedule-{tag}", lambda dtype=dtype: _with_env(
+                "SAF3R_DINO_SCHEDULE", "shared_keys_64", _dino_case, DinoTopK(topk=4, source="qk"), big, dtype, 1), "2x"))
         # Block mode on 8x8 tiles (one full tile and one of 56 per frame), extra keys and none: the union schedule
         # (layer_bench's dino-block64-union row forces it) and the lists kernel, which 64 runs by default.
         for keep_special in (True, False):
             spec = DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=keep_special)
             cases.append((f"dino_block64_union{'-special' * keep_special}-{tag}",
-                          lambda dtype=dtype, spec=spec: _with_union_tiles((64,), _dino_case, spec, big, dtype, 1),
+                          lambda dtype=dtype, spec=spec: _with_env("SAF3R_DINO_BLOCK_KERNEL", "union", _dino_case, spec,
+                                                                   big, dtype, 1),
                           "2x"))
             cases.append((f"dino_block64_lists{'-special' * keep_special}-{tag}",
-                          lambda dtype=dtype, spec=spec: _with_union_tiles((), _dino_case, spec, big, dtype, 1),
+                          lambda dtype=dtype, spec=spec: _with_env("SAF3R_DINO_BLOCK_KERNEL", "lists", _dino_case, spec,
+                                                                   big, dtype, 1),
                           "2x"))
         cases.append((f"dino_several_tiles-{tag}",
                       lambda dtype=dtype: _dino_case(DinoTopK(topk=3, source="qk"), big, dtype, heads=1), "2x"))
