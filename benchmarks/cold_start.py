@@ -1,6 +1,6 @@
 """Cold-process cost of saf3r's kernels: what a user's first forward pays, in fresh processes.
 
-Per model, eleven child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
+Per model, twelve child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
 
 1. ``empty_cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
    then dense twice.
@@ -36,6 +36,10 @@ Per model, eleven child processes (or those `--processes` names) share one Trito
    first): at 500 frames a first forward at a new S pays about 0.8 s in global attention even in a process that
    already ran saf3r at another S (runs 25, 26), where cuDNN's plans for saf3r's new shapes are the suspect; against
    3 this is the first/second with none of them, and its second forward what flash costs warm.
+12. ``warm_cache_saf3r_only_op_diff``: as 3, both forwards under torch's profiler (:data:`OP_DIFF`, which slows
+   them: its first / second say nothing of 3's), recording the ops whose self time (host and device) the first
+   forward spends beyond the second (``op_diff``), and what no op accounts for (``unattributed_first_minus_second_s``:
+   Python, e.g. Triton's launch path). Where a new process's excess goes, op by op.
 
 Reported per process and configuration: the first and second forward's latency (CUDA events, after a
 synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; each forward's time
@@ -72,6 +76,8 @@ from pathlib import Path
 from saf3r_kernels.pinned import OPT_OUT, with_host_register
 
 
+OP_DIFF = "SAF3R_COLD_START_OP_DIFF"
+"""A child process's variable: profile both forwards and record the top this-many ops of the first's excess."""
 AVOID_RECOMPILE = {"TORCH_CUDNN_SDPA_AVOID_RECOMPILE": "1"}
 """torch's opt-in (pytorch/pytorch#155958, experimental): cuDNN plans keyed on sequence lengths rounded up to powers
 of two, for SDPA calls whose q, k, v and output are BSHD in memory; read once per process, at its first such call."""
@@ -90,6 +96,7 @@ PROCESSES = (  # name, at the first S (else the second), forward order, SDPA bac
      {"PYTORCH_CUDA_ALLOC_CONF": with_host_register(os.environ.get("PYTORCH_CUDA_ALLOC_CONF"))}),
     ("warm_cache_saf3r_only_cuda_host_alloc", False, "saf3r", "default", "default", {OPT_OUT: "0"}),
     ("warm_cache_saf3r_only_sparse_flash", False, "saf3r", "default", "flash", {}),
+    ("warm_cache_saf3r_only_op_diff", False, "saf3r", "default", "default", {OP_DIFF: "40"}),
 )
 
 
@@ -152,6 +159,7 @@ def child(args) -> dict:
         regions["other"] = untimed_seconds(event_s, regions, (*INSIDE_GLOBAL_ATTENTION, "park"))  # park: inside too
         return {"event_s": event_s, "host_s": host_s, "regions_s": regions}
 
+    op_diff = int(os.environ.get(OP_DIFF) or 0)
     backends = nullcontext()
     if args.sdpa == "flash":
         from torch.nn.attention import SDPBackend, sdpa_kernel
@@ -166,10 +174,10 @@ def child(args) -> dict:
             with handle:
                 sdpa_seen.clear()
                 bshd_seen.clear()
-                first = forward()
+                first, first_ops = profiled(forward, op_diff)
                 calls, shapes = len(sdpa_seen), len(set(sdpa_seen))
                 bshd_calls, bshd_keys = len(bshd_seen), len(set(bshd_seen))
-                second = forward()
+                second, second_ops = profiled(forward, op_diff)
             record[label] = {"first": first, "second": second,
                              "first_over_second": first["host_s"] / second["host_s"],
                              "first_minus_second_by_region_s": {
@@ -177,8 +185,45 @@ def child(args) -> dict:
                                  for region in first["regions_s"]},
                              "sdpa_calls": calls, "sdpa_shapes": shapes,
                              "sdpa_bshd_calls": bshd_calls, "sdpa_bshd_rounded_keys": bshd_keys}
+            if op_diff:
+                record[label].update(excess_by_op(first_ops, second_ops, op_diff,
+                                                  first["host_s"] - second["host_s"]))
     record["card"] = torch.cuda.get_device_name(device) if cuda else "cpu"
     return record
+
+
+def profiled(forward, op_diff: int):
+    """``forward()`` and, with ``op_diff``, its ops' self times ``{op: (host_s, device_s, calls)}`` under torch's
+    profiler (host only off CUDA); ``{}`` without."""
+    if not op_diff:
+        return forward(), {}
+    import torch
+    from torch.profiler import ProfilerActivity, profile
+
+    activities = [ProfilerActivity.CPU] + ([ProfilerActivity.CUDA] if torch.cuda.is_available() else [])
+    with profile(activities=activities) as prof:
+        result = forward()
+    ops = {}
+    for event in prof.key_averages():
+        device_us = getattr(event, "self_device_time_total", None)
+        if device_us is None:  # older torch
+            device_us = getattr(event, "self_cuda_time_total", 0)
+        ops[event.key] = (event.self_cpu_time_total / 1e6, device_us / 1e6, event.count)
+    return result, ops
+
+
+def excess_by_op(first: dict, second: dict, top: int, excess_s: float) -> dict:
+    """The ``top`` ops by the first forward's self time beyond the second's (the larger of host and device), and
+    the excess host time no op's self host time accounts for."""
+    rows = []
+    for op in set(first) | set(second):
+        (host1, dev1, calls1), (host2, dev2, calls2) = first.get(op, (0, 0, 0)), second.get(op, (0, 0, 0))
+        rows.append({"op": op, "host_first_s": host1, "host_second_s": host2, "device_first_s": dev1,
+                     "device_second_s": dev2, "calls_first": calls1, "calls_second": calls2,
+                     "excess_s": max(host1 - host2, dev1 - dev2)})
+    rows.sort(key=lambda row: row["excess_s"], reverse=True)
+    host_excess = sum(row["host_first_s"] - row["host_second_s"] for row in rows)
+    return {"op_diff": rows[:top], "unattributed_first_minus_second_s": excess_s - host_excess}
 
 
 def _round_up_power2(n: int) -> int:

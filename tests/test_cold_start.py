@@ -1,4 +1,4 @@
-"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the eleven processes run, each in its order and
+"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the twelve processes run, each in its order and
 SDPA setting, and the report holds every first/second forward."""
 import json
 import subprocess
@@ -28,7 +28,8 @@ def test_cold_start_cpu_smoke(tmp_path):
                 "warm_cache_dense_first_sparse_per_head_avoid_recompile": ("dense,saf3r", "default", "per_head", 3),
                 "warm_cache_saf3r_only_host_register": ("saf3r", "default", "default", 3),
                 "warm_cache_saf3r_only_cuda_host_alloc": ("saf3r", "default", "default", 3),
-                "warm_cache_saf3r_only_sparse_flash": ("saf3r", "default", "flash", 3)}
+                "warm_cache_saf3r_only_sparse_flash": ("saf3r", "default", "flash", 3),
+                "warm_cache_saf3r_only_op_diff": ("saf3r", "default", "default", 3)}
     for name, (order, sdpa, sparse_sdpa, frames) in expected.items():
         run = runs[name]
         assert (run["order"], run["sdpa"], run["sparse_sdpa"], run["frames"]) == (order, sdpa, sparse_sdpa, frames), \
@@ -63,6 +64,28 @@ def test_cold_start_cpu_smoke(tmp_path):
     conf = runs["warm_cache_saf3r_only_host_register"]["env"]["PYTORCH_CUDA_ALLOC_CONF"]
     assert conf.endswith("pinned_use_cuda_host_register:True,pinned_num_register_threads:8")
     assert runs["warm_cache_saf3r_only_cuda_host_alloc"]["env"] == {"SAF3R_PINNED_HOST_REGISTER": "0"}
+    # the op-by-op excess: only in the process that asks for it, its top ops sorted, every op's times recorded
+    diff = runs["warm_cache_saf3r_only_op_diff"]["saf3r"]
+    assert runs["warm_cache_saf3r_only_op_diff"]["env"] == {"SAF3R_COLD_START_OP_DIFF": "40"}
+    assert "op_diff" not in runs["warm_cache_saf3r_only"]["saf3r"]
+    assert 1 <= len(diff["op_diff"]) <= 40 and "unattributed_first_minus_second_s" in diff
+    excess = [row["excess_s"] for row in diff["op_diff"]]
+    assert excess == sorted(excess, reverse=True)
+    assert all(isinstance(row["op"], str) and row["op"] for row in diff["op_diff"])
+    assert any(row["calls_first"] > 0 for row in diff["op_diff"])
+
+
+def test_the_excess_by_op_sorts_by_the_larger_of_host_and_device_and_keeps_the_rest_unattributed():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import cold_start
+
+    first = {"plan": (0.50, 0.0, 2), "gemm": (0.01, 2.00, 4), "only_first": (0.20, 0.0, 1)}
+    second = {"plan": (0.05, 0.0, 2), "gemm": (0.01, 1.90, 4), "only_second": (0.03, 0.0, 1)}
+    result = cold_start.excess_by_op(first, second, top=3, excess_s=1.0)
+    assert [row["op"] for row in result["op_diff"]] == ["plan", "only_first", "gemm"]
+    assert result["op_diff"][2]["excess_s"] == pytest.approx(0.10)  # device 2.00 - 1.90 beats host 0
+    # host excess attributed: 0.45 + 0.20 + 0 - 0.03 = 0.62 of the 1.0 s
+    assert result["unattributed_first_minus_second_s"] == pytest.approx(0.38)
 
 
 def test_cold_start_runs_only_the_processes_named(tmp_path):

@@ -258,15 +258,15 @@ def _block_union_builds_no_lists_case():
     return 0.0 if built == [False, True] else 1.0
 
 
-def _query_attention_case(layout, dtype, topk, with_extra, shared_keys=False, coherent=False, tile=None):
+def _query_attention_case(layout, dtype, topk, with_extra, shared_keys=False, coherent=False, tile=None, heads=2):
     """``(kernel error, same-dtype baseline error)`` against the float64 oracle for token-mode attention over a
     given per-frame index, patch rows only: random distinct keys per query and frame, or (``coherent``) patch p's
     keys ``p .. p + K - 1`` in every frame, so that neighbouring queries share most of them. ``tile``: queries per
-    tile (default the kernel's 16)."""
+    tile (default the kernel's 16); two batch elements of ``heads`` heads."""
     from saf3r_kernels import fast, triton_dino
 
     gen = torch.Generator().manual_seed(topk)
-    q, k, v = (x * 2 for x in _qkv(layout, batch=2, heads=2, dim=32, dtype=dtype, seed=3))
+    q, k, v = (x * 2 for x in _qkv(layout, batch=2, heads=heads, dim=32, dtype=dtype, seed=3))
     s, p = layout.num_frames, layout.num_patches
     if coherent:
         own = (torch.arange(s * p) % p).view(1, s * p, 1, 1) + torch.arange(topk).view(1, 1, 1, topk)
@@ -336,19 +336,24 @@ def _interpreter_cases():
                       "2x"))
         if dtype == torch.float32:  # the dispatch reaches the schedule (its kernel cases cover both dtypes)
             cases.append((f"dino_shared_keys_schedule-{tag}", lambda dtype=dtype: _with_env(
-                "SAF3R_DINO_SCHEDULE", "shared_keys", _dino_case, DinoTopK(topk=4, source="qk"), LAYOUTS["vggt_like"], dtype), "2x"))
+                "SAF3R_DINO_SCHEDULE", "shared_keys", _dino_case, DinoTopK(topk=4, source="qk"),
+                LAYOUTS["vggt_like"], dtype), "2x"))
         big = TokenLayout(num_frames=2, grid=(10, 12), special_before=1)  # several query tiles per frame
         if dtype == torch.float32:  # 8x8 tiles through the dispatch: one full tile and one of 56 per frame
             cases.append((f"dino_shared_keys_64_schedule-{tag}", lambda dtype=dtype: _with_env(
-                "SAF3R_DINO_SCHEDULE", "shared_keys_64", _dino_case, DinoTopK(topk=4, source="qk"), big, dtype, 1), "2x"))
+                "SAF3R_DINO_SCHEDULE", "shared_keys_64", _dino_case, DinoTopK(topk=4, source="qk"), big, dtype,
+                1), "2x"))
         # Block mode on 8x8 tiles (one full tile and one of 56 per frame), extra keys and none: the union schedule
-        # (layer_bench's dino-block64-union row forces it) and the lists kernel, which 64 runs by default.
+        # (layer_bench's dino-block64-union row forces it) and the lists kernel, which 64 runs by default. The
+        # union schedule takes 30 s a case under the interpreter (the lists kernel 1 s): extra keys in fp32, none
+        # in fp16 (the block-16 specs above run it in both dtypes with extra keys).
         for keep_special in (True, False):
             spec = DinoTopK(topk=4, mode="block", block=64, source="qk", keep_special=keep_special)
-            cases.append((f"dino_block64_union{'-special' * keep_special}-{tag}",
-                          lambda dtype=dtype, spec=spec: _with_env("SAF3R_DINO_BLOCK_KERNEL", "union", _dino_case, spec,
-                                                                   big, dtype, 1),
-                          "2x"))
+            if keep_special == (dtype == torch.float32):
+                cases.append((f"dino_block64_union{'-special' * keep_special}-{tag}",
+                              lambda dtype=dtype, spec=spec: _with_env("SAF3R_DINO_BLOCK_KERNEL", "union", _dino_case,
+                                                                       spec, big, dtype, 1),
+                              "2x"))
             cases.append((f"dino_block64_lists{'-special' * keep_special}-{tag}",
                           lambda dtype=dtype, spec=spec: _with_env("SAF3R_DINO_BLOCK_KERNEL", "lists", _dino_case, spec,
                                                                    big, dtype, 1),
@@ -360,16 +365,20 @@ def _interpreter_cases():
                 name = f"query_attention-k{topk}{'-extra' if with_extra else ''}-{tag}"
                 cases.append((name, lambda dtype=dtype, topk=topk, with_extra=with_extra: _query_attention_case(
                     LAYOUTS["vggt_like"], dtype, topk, with_extra), "2x"))
-        # The deduplicated schedule (slow under the interpreter: its sorts): shared and unshared keys, K < and =
-        # its key slots, with and without extra keys.
-        for topk, with_extra, coherent in ((3, True, False), (4, False, True)):
+        # The deduplicated schedule (slow under the interpreter: its sorts, 45 s a case with two heads, so one
+        # here; the head stride is the block-diagonal cases'): shared and unshared keys, K < and = its key slots,
+        # with and without extra keys, in fp32; in fp16 the coherent case alone (the schedule's dtype handling is
+        # the block-diagonal one's, which every case above runs in both).
+        shared_cases = ((3, True, False), (4, False, True)) if dtype == torch.float32 else ((4, False, True),)
+        for topk, with_extra, coherent in shared_cases:
             name = f"query_attention_shared-k{topk}{'-extra' if with_extra else ''}{'-coherent' * coherent}-{tag}"
             cases.append((name, lambda dtype=dtype, topk=topk, with_extra=with_extra, coherent=coherent:
                           _query_attention_case(LAYOUTS["vggt_like"], dtype, topk, with_extra, shared_keys=True,
-                                                coherent=coherent), "2x"))
+                                                coherent=coherent, heads=1), "2x"))
         # 64-query tiles (a padded one: the layout has 24 patches per frame), unshared keys and extra keys.
-        cases.append((f"query_attention_shared64-k3-extra-{tag}", lambda dtype=dtype: _query_attention_case(
-            LAYOUTS["vggt_like"], dtype, 3, True, shared_keys=True, tile=64), "2x"))
+        if dtype == torch.float32:
+            cases.append((f"query_attention_shared64-k3-extra-{tag}", lambda dtype=dtype: _query_attention_case(
+                LAYOUTS["vggt_like"], dtype, 3, True, shared_keys=True, tile=64, heads=1), "2x"))
         if dtype == torch.float32:
             cases.append(("per_frame_topk_rows-layout", _index_rows_case, 0.0))
             cases.append(("dino_block_union_builds_no_lists", _block_union_builds_no_lists_case, 0.0))

@@ -15,7 +15,7 @@ def test_layer_bench_cpu_smoke(tmp_path):
     pytest.importorskip("triton", reason="layer_bench's dino_topk rows need triton")
     env = {**os.environ, "TRITON_INTERPRET": "1", "PYTHONPATH": str(ROOT)}
     proc = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "layer_bench.py"), "--device", "cpu",
-                           "--dtype", "float16", "--sizes", "2", "--profile-sizes", "", "--heads", "2",
+                           "--dtype", "float16", "--sizes", "2", "--profile-sizes", "", "--heads", "1",
                            "--grid", "8x8", "--out", str(tmp_path), "--budget-s", "300"],
                           env=env, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr[-4000:]
