@@ -579,6 +579,7 @@ def environment(args) -> dict:
 def parse_args(argv=None):
     from saf3r_adapters.kit.attention import QK_PREPS
     from saf3r_kernels.attend import SPARSE_SDPA_CHOICES
+    from saf3r_kernels.choices import read as env_choice
 
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -663,10 +664,10 @@ def parse_args(argv=None):
     for option, variable, choices in (("qk_prep", "SAF3R_QK_PREP", QK_PREPS),
                                       ("sparse_sdpa", "SAF3R_SPARSE_SDPA", SPARSE_SDPA_CHOICES)):
         if getattr(args, option) is None:
-            value = os.environ.get(variable) or choices[0]
-            if value not in choices:
-                parser.error(f"{variable}={value!r}: expected one of {', '.join(choices)}")
-            setattr(args, option, [value])
+            try:
+                setattr(args, option, [env_choice(variable, choices)])
+            except ValueError as exc:
+                parser.error(str(exc))
     if len(set(args.qk_prep)) != len(args.qk_prep):
         parser.error("--qk-prep: each mode once")
     if len(set(args.sparse_sdpa)) != len(args.sparse_sdpa):

@@ -9,12 +9,12 @@ keeps cuDNN and leaves it the kept-key counts alone to plan, not each times ever
 """
 from __future__ import annotations
 
-import os
-
 import torch
 import torch.nn.functional as F
 
-SPARSE_SDPA_CHOICES = ("default", "flash", "per_head", "8bit")
+from . import choices
+
+SPARSE_SDPA_CHOICES = choices.VALUES[choices.SPARSE_SDPA]
 """``default``: torch picks the backend (cuDNN first on Hopper). ``flash``: flash, then memory-efficient, then math
 (the last two where flash does not take the inputs, e.g. fp32 or a head dim over 256). ``per_head``: torch's
 choice, one call per head (each head's math is the same as in one call; one head's output more is alive), on
@@ -26,10 +26,7 @@ of 500 frames, with 17–25× bf16's error (docs/design.md)."""
 
 def sparse_sdpa_choice() -> str:
     """``$SAF3R_SPARSE_SDPA``, else ``default``."""
-    choice = os.environ.get("SAF3R_SPARSE_SDPA") or SPARSE_SDPA_CHOICES[0]
-    if choice not in SPARSE_SDPA_CHOICES:
-        raise ValueError(f"SAF3R_SPARSE_SDPA={choice!r}: expected one of {', '.join(SPARSE_SDPA_CHOICES)}")
-    return choice
+    return choices.read(choices.SPARSE_SDPA)
 
 
 def attend(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor) -> torch.Tensor:

@@ -17,12 +17,10 @@ Everything but ``dino_topk`` is plain PyTorch and runs on any device (tests call
 """
 from __future__ import annotations
 
-import os
-
 import torch
 import torch.nn.functional as F
 
-from . import indices
+from . import choices, indices
 from .attend import attend
 from .context import KernelContext
 from .kinds import register_fast
@@ -209,17 +207,14 @@ TOKEN_SCHEDULE_TILES = {"block_diagonal": 16, "shared_keys": 16, "shared_keys_64
 """The token-mode kernel's schedules (:func:`triton_dino.query_attention`) and the query tile each runs: the same
 attention, equal up to the order of summation. ``shared_keys_64`` is ``shared_keys`` on 8×8 tiles: more queries
 share each distinct key it loads, for more masked columns per dot."""
-TOKEN_SCHEDULES = tuple(TOKEN_SCHEDULE_TILES)
+TOKEN_SCHEDULES = choices.VALUES[choices.DINO_SCHEDULE]
 
 
 def token_schedule() -> str:
     """``$SAF3R_DINO_SCHEDULE``, else ``block_diagonal``, the fastest on an H100 (BENCHMARKS.md, run 13).
     ``shared_keys`` and ``shared_keys_64`` (sort and deduplicate a tile's keys per step) ran 11–57× slower there on
     random and planted q/k; they are kept for measuring against it."""
-    schedule = os.environ.get("SAF3R_DINO_SCHEDULE") or TOKEN_SCHEDULES[0]
-    if schedule not in TOKEN_SCHEDULES:
-        raise ValueError(f"SAF3R_DINO_SCHEDULE={schedule!r}: expected one of {', '.join(TOKEN_SCHEDULES)}")
-    return schedule
+    return choices.read(choices.DINO_SCHEDULE)
 
 
 UNION_TILES = (16,)
@@ -231,7 +226,7 @@ blocks 2.2–3.6× faster than ``union`` (per head, 300 / 500 frames: 22.5 / 66.
 random q/k, 10.6 / 30.7 against 38.4 / 107.5 on planted), for lists of 0.6–3.5 GB per input built in 0.05–0.2 s."""
 
 
-BLOCK_KERNELS = ("auto", "union", "lists")
+BLOCK_KERNELS = choices.VALUES[choices.DINO_BLOCK_KERNEL]
 """``$SAF3R_DINO_BLOCK_KERNEL``: ``auto`` (a block of :data:`UNION_TILES` runs ``union``, any other ``lists``), or one
 of the two kernels for every block size. Both compute the same attention (up to the order of summation); the
 choice is kept for measuring one against the other."""
@@ -240,9 +235,7 @@ choice is kept for measuring one against the other."""
 def block_kernel(spec: DinoTopK, layout: TokenLayout) -> str:
     """Which kernel block-mode ``spec`` runs on at ``layout``: ``"union"`` or ``"lists"``, by
     ``$SAF3R_DINO_BLOCK_KERNEL`` (:data:`BLOCK_KERNELS`; default ``auto``)."""
-    choice = os.environ.get("SAF3R_DINO_BLOCK_KERNEL") or BLOCK_KERNELS[0]
-    if choice not in BLOCK_KERNELS:
-        raise ValueError(f"SAF3R_DINO_BLOCK_KERNEL={choice!r}: expected one of {', '.join(BLOCK_KERNELS)}")
+    choice = choices.read(choices.DINO_BLOCK_KERNEL)
     if choice != "auto":
         return choice
     return "union" if min(spec.block, layout.num_patches) in UNION_TILES else "lists"

@@ -111,6 +111,7 @@ def test_an_unknown_token_schedule_is_one_clear_error(monkeypatch):
         fast.token_schedule()
     monkeypatch.delenv("SAF3R_DINO_SCHEDULE")
     assert fast.token_schedule() == "block_diagonal"
+    assert tuple(fast.TOKEN_SCHEDULE_TILES) == fast.TOKEN_SCHEDULES  # every schedule has its query tile
 
 
 def test_the_block_kernel_follows_its_variable_and_a_bad_one_is_one_clear_error(monkeypatch):

@@ -135,3 +135,19 @@ def test_saf3r_state_is_parked_after_every_global_layer_but_the_last(toy_registr
     with handle:
         toy_model(torch.randn(1, 3, 3, 8, 12))
     assert calls == ["park"] * (len(handle.sites) - 1) + ["close"]
+
+
+@pytest.mark.parametrize("variable, value", [("SAF3R_SPARSE_SDPA", "fast"), ("SAF3R_DINO_SCHEDULE", "sorted"),
+                                             ("SAF3R_DINO_BLOCK_KERNEL", "tiles")])
+def test_a_bad_kernel_setting_fails_at_patch_time(variable, value, monkeypatch, toy_registry, toy_model):
+    """Every variable of ``saf3r_kernels.choices`` is read when the patch is made: one line naming it, before any
+    forward, and nothing left patched."""
+    import saf3r_adapters as saf3r
+    from saf3r_adapters import Saf3rError
+    from saf3r_kernels import choices
+
+    monkeypatch.setenv(variable, value)
+    expected = ", ".join(choices.VALUES[variable])
+    with pytest.raises(Saf3rError, match=rf"^{variable}='{value}': expected one of {expected}$"):
+        saf3r.patch(toy_model, "dense")
+    assert not any("forward" in m.__dict__ for m in toy_model.modules())

@@ -7,7 +7,7 @@ from typing import Any, Callable
 import torch
 from torch import nn
 
-from saf3r_kernels import KernelContext, LayerPlan, TokenLayout, pinned, run_layer
+from saf3r_kernels import KernelContext, LayerPlan, TokenLayout, choices, pinned, run_layer
 
 from saf3r_adapters.core.adapter import Adapter, Attend, AttnSite
 from saf3r_adapters.core.errors import Saf3rError
@@ -187,8 +187,9 @@ def patch(model: nn.Module, profile: Any, *, adapter: Adapter | str | None = Non
     """
     if model in _PATCHED:
         raise Saf3rError("this model instance is already patched; remove() the existing patch first")
-    try:  # a bad $SAF3R_PINNED_HOST_REGISTER fails here, not at the first park inside a forward
+    try:  # a bad kernel setting ($SAF3R_PINNED_HOST_REGISTER, $SAF3R_SPARSE_SDPA, ...) fails here, not in a forward
         pinned.wanted()
+        choices.check()
     except ValueError as exc:
         raise Saf3rError(str(exc)) from None
     registry = get_registry()

@@ -11,6 +11,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from saf3r_adapters.core.errors import Saf3rError
+from saf3r_kernels import choices
 
 if TYPE_CHECKING:  # the core's protocol; the core imports this kit for its default forward
     from saf3r_adapters.core.adapter import Attend
@@ -39,10 +40,10 @@ tables ``(dim, seq_len, device, dtype)``: VGGT's and DA3's, and π³'s PyTorch o
 
 def qk_prep() -> str:
     """``$SAF3R_QK_PREP``, else ``fused``; another value is a :class:`Saf3rError`."""
-    mode = os.environ.get("SAF3R_QK_PREP") or QK_PREPS[0]
-    if mode not in QK_PREPS:
-        raise Saf3rError(f"SAF3R_QK_PREP={mode!r}: expected one of {', '.join(QK_PREPS)}")
-    return mode
+    try:
+        return choices.read("SAF3R_QK_PREP", QK_PREPS)
+    except ValueError as exc:
+        raise Saf3rError(str(exc)) from None
 
 
 def fused_prep_asked() -> bool:
