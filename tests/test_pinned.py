@@ -84,4 +84,3 @@ def test_a_bad_opt_out_value_fails_at_patch_time(applied, monkeypatch, toy_regis
     with pytest.raises(Saf3rError, match=r"^SAF3R_PINNED_HOST_REGISTER='yes': expected 0 or 1$"):
         saf3r.patch(toy_model, "dense")
     assert not any("forward" in m.__dict__ for m in toy_model.modules())  # nothing left patched
-
