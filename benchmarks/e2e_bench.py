@@ -319,6 +319,7 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
     import saf3r_adapters as saf3r
     from saf3r_adapters import Saf3rError
     from saf3r_adapters.running.inference import resolve_profile
+    from saf3r_kernels import choices
 
     device = args.device
     adapter = saf3r.get_registry().adapter_for_model_name(name)
@@ -367,7 +368,6 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
         log(f"[{name}] compiled {entry['compiled']['modules']} modules of {', '.join(entry['compiled']['regions'])} "
             f"({args.compile_backend}, dynamic shapes; the warm-ups pay the compile)")
     timer = SpanTimer(Clock(device))
-    user_env = {name: os.environ.get(name) for name in ("SAF3R_QK_PREP", "SAF3R_SPARSE_SDPA")}
     for region, modules in region_modules(adapter, model).items():
         timer.time_modules(region, modules)
     layout = probe_layout(model, adapter, image_hw, args)
@@ -394,19 +394,19 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
                 else:
                     if lean_path is not None:
                         lean_path.set(config.lean)
-                    os.environ["SAF3R_QK_PREP"] = config.qk_prep
-                    record["qk_prep"] = qk_prep_that_runs(config.qk_prep, device) if profile is not None \
-                        else "upstream (unpatched)"
-                    record["sparse_sdpa"] = config.sparse_sdpa if profile is not None else "(unpatched)"
-                    os.environ["SAF3R_SPARSE_SDPA"] = config.sparse_sdpa
-                    try:
-                        record.update(measure(model, adapter, profile, frames, image_hw, args, timer,
-                                              1 if warmup else args.repeats))
-                    except Exception as exc:  # noqa: BLE001  (out of memory is a result; anything else raises)
-                        if not is_oom(exc):
-                            raise
-                        record.update(status="oom", error=str(exc).splitlines()[0])
-                        config.failed_at = frames
+                    settings = {"SAF3R_QK_PREP": config.qk_prep, "SAF3R_SPARSE_SDPA": config.sparse_sdpa}
+                    with choices.using(settings):  # this configuration's; the caller's again after it
+                        record["qk_prep"] = qk_prep_that_runs(config.qk_prep, device) if profile is not None \
+                            else "upstream (unpatched)"
+                        record["sparse_sdpa"] = config.sparse_sdpa if profile is not None else "(unpatched)"
+                        try:
+                            record.update(measure(model, adapter, profile, frames, image_hw, args, timer,
+                                                  1 if warmup else args.repeats))
+                        except Exception as exc:  # noqa: BLE001  (out of memory is a result; anything else raises)
+                            if not is_oom(exc):
+                                raise
+                            record.update(status="oom", error=str(exc).splitlines()[0])
+                            config.failed_at = frames
                     free_memory(device)
                     record["lean"] = lean_path is not None and lean_path.handle.active
                     if record["lean"] and record["status"] == "ok":
@@ -425,11 +425,6 @@ def bench_model(name: str, args, results: dict, started: float) -> None:
                 write_json(args.out, results)
     finally:
         timer.remove()
-        for name, value in user_env.items():  # as the caller had them
-            if value is None:
-                os.environ.pop(name, None)
-            else:
-                os.environ[name] = value
         if lean_path is not None:
             lean_path.set(False)
 
@@ -579,7 +574,7 @@ def environment(args) -> dict:
 def parse_args(argv=None):
     from saf3r_adapters.kit.attention import QK_PREPS
     from saf3r_kernels.attend import SPARSE_SDPA_CHOICES
-    from saf3r_kernels.choices import read as env_choice
+    from saf3r_kernels import choices
 
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -661,11 +656,11 @@ def parse_args(argv=None):
         parser.error("--repeats must be >= 1")
     # The environment's setting is the default (each patched forward sets the variable to its mode: a value the
     # user exported must not be silently replaced by the first choice).
-    for option, variable, choices in (("qk_prep", "SAF3R_QK_PREP", QK_PREPS),
-                                      ("sparse_sdpa", "SAF3R_SPARSE_SDPA", SPARSE_SDPA_CHOICES)):
+    for option, variable, values in (("qk_prep", "SAF3R_QK_PREP", QK_PREPS),
+                                     ("sparse_sdpa", "SAF3R_SPARSE_SDPA", SPARSE_SDPA_CHOICES)):
         if getattr(args, option) is None:
             try:
-                setattr(args, option, [env_choice(variable, choices)])
+                setattr(args, option, [choices.read(variable, values)])
             except ValueError as exc:
                 parser.error(str(exc))
     if len(set(args.qk_prep)) != len(args.qk_prep):

@@ -25,7 +25,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import statistics
 import subprocess
 import sys
@@ -37,6 +36,7 @@ import torch.nn.functional as F
 
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelContext, LayerPlan, OwnFrame,
                            QProbeTopK, Stride, TokenLayout, indices, run_layer)
+from saf3r_kernels import choices
 from saf3r_kernels import oracle as kind_oracle
 from saf3r_kernels.kinds import lookup
 
@@ -259,62 +259,55 @@ def kind_row(bench: Bench, name: str, spec, frames: int, dense: dict, gen, input
     block_mode = isinstance(spec, DinoTopK) and spec.mode == "block"
     row = {"kind": name, "spec": spec.label, "inputs": inputs, "frames": frames, "tokens": layout.num_tokens,
            "heads": heads}
-    choice = {}  # this row's kernel, by the variable the kernels read; the caller's value is restored below
+    choice = {}  # this row's kernel, by the variable the kernels read
     if block_mode:
         row["schedule"] = BLOCK_KERNEL.get(name) or fast.block_kernel(spec, layout)
-        choice["SAF3R_DINO_BLOCK_KERNEL"] = row["schedule"]
+        choice[choices.DINO_BLOCK_KERNEL] = row["schedule"]
     if token_mode:
         row["schedule"] = TOKEN_SCHEDULE.get(name, fast.TOKEN_SCHEDULES[0])
         row["tile"] = fast.TOKEN_SCHEDULE_TILES[row["schedule"]]
-        choice["SAF3R_DINO_SCHEDULE"] = row["schedule"]
-    callers = {variable: os.environ.get(variable) for variable in choice}
-    os.environ.update(choice)
-    try:
-        if isinstance(spec, DinoTopK):
-            row["index_s"] = timed(lambda: fast.dino_local_index(spec, q, k, KernelContext(layout)), max_reps=3)
-            local = fast.dino_local_index(spec, q, k, ctx)
-            row["index_mbytes"] = local.numel() * local.element_size() / 1e6
-            row["keys_per_query_kept"] = spec.keys_per_patch_query(layout)
-            if token_mode and row["schedule"] == "block_diagonal":  # each 16-query tile scores 16x its own keys
-                row["processed_patch_flops"] = (4.0 * layout.num_frames * layout.num_patches * HEAD_DIM * heads
-                                                * row["tile"]
-                                                * (spec.keys_per_patch_query(layout)))
-            elif token_mode:  # shared keys: a step scores the tile's distinct keys of its frames
-                row["distinct_keys_per_tile_frame"] = distinct_keys_per_tile_frame(local, layout, gen, row["tile"])
-            elif row["schedule"] == "union":  # every query of a block scores the block's distinct keys
-                distinct = distinct_keys_per_tile_frame(local, layout, gen, min(spec.block, layout.num_patches))
-                row["distinct_keys_per_tile_frame"] = distinct
-                row["processed_patch_flops"] = (4.0 * layout.num_frames * layout.num_patches * HEAD_DIM * heads
-                                                * layout.num_frames * distinct)
-            else:
-                row["index_and_lists_s"] = timed(
-                    lambda: fast.dino_lists(spec, q, k, KernelContext(layout)), max_reps=3)
-                tile_rows, start, stop, keys = fast.dino_lists(spec, q, k, ctx)
-                queries_per_tile = (tile_rows >= 0).sum(1).double()
-                processed = (queries_per_tile[None] * (stop - start).double()).sum().item() * 4 * HEAD_DIM * heads
-                row["mean_keys_per_tile"] = (stop - start).double().mean().item()
-                row["processed_patch_flops"] = processed
-                row["list_mbytes"] = keys.numel() * 4 / 1e6
-        last = {}  # the last timed call's output is the one checked: on the CPU a shared-key call takes seconds
-        t = timed(lambda: last.update(out=fn(spec, q, k, v, ctx)))
-        out = last.pop("out")
-        rows = sample_rows(layout, gen)
-        local = fast.dino_local_index(spec, q, k, ctx) if isinstance(spec, DinoTopK) else None
-        err = rel_err(out[0][:, rows], oracle(spec, layout, rows, q, k, v, local))
-    except torch.cuda.OutOfMemoryError as exc:
-        row["error"] = f"out of memory: {str(exc).splitlines()[0]}"
-        bench.record("kinds", row)
-        return
-    except Exception as exc:  # e.g. a kernel that does not compile on this card: recorded, the run goes on
-        row["error"] = f"{type(exc).__name__}: {(str(exc).splitlines() or [''])[0][:300]}"
-        bench.record("kinds", row)
-        return
-    finally:  # the kernel is this row's: later rows and the profile section run under the caller's
-        for variable, value in callers.items():
-            if value is None:
-                os.environ.pop(variable, None)
-            else:
-                os.environ[variable] = value
+        choice[choices.DINO_SCHEDULE] = row["schedule"]
+    with choices.using(choice):  # the kernel is this row's: later rows and the profile section run the caller's
+        try:
+            if isinstance(spec, DinoTopK):
+                row["index_s"] = timed(lambda: fast.dino_local_index(spec, q, k, KernelContext(layout)), max_reps=3)
+                local = fast.dino_local_index(spec, q, k, ctx)
+                row["index_mbytes"] = local.numel() * local.element_size() / 1e6
+                row["keys_per_query_kept"] = spec.keys_per_patch_query(layout)
+                if token_mode and row["schedule"] == "block_diagonal":  # each 16-query tile scores 16x its own keys
+                    row["processed_patch_flops"] = (4.0 * layout.num_frames * layout.num_patches * HEAD_DIM * heads
+                                                    * row["tile"]
+                                                    * (spec.keys_per_patch_query(layout)))
+                elif token_mode:  # shared keys: a step scores the tile's distinct keys of its frames
+                    row["distinct_keys_per_tile_frame"] = distinct_keys_per_tile_frame(local, layout, gen, row["tile"])
+                elif row["schedule"] == "union":  # every query of a block scores the block's distinct keys
+                    distinct = distinct_keys_per_tile_frame(local, layout, gen, min(spec.block, layout.num_patches))
+                    row["distinct_keys_per_tile_frame"] = distinct
+                    row["processed_patch_flops"] = (4.0 * layout.num_frames * layout.num_patches * HEAD_DIM * heads
+                                                    * layout.num_frames * distinct)
+                else:
+                    row["index_and_lists_s"] = timed(
+                        lambda: fast.dino_lists(spec, q, k, KernelContext(layout)), max_reps=3)
+                    tile_rows, start, stop, keys = fast.dino_lists(spec, q, k, ctx)
+                    queries_per_tile = (tile_rows >= 0).sum(1).double()
+                    processed = (queries_per_tile[None] * (stop - start).double()).sum().item() * 4 * HEAD_DIM * heads
+                    row["mean_keys_per_tile"] = (stop - start).double().mean().item()
+                    row["processed_patch_flops"] = processed
+                    row["list_mbytes"] = keys.numel() * 4 / 1e6
+            last = {}  # the last timed call's output is the one checked: on the CPU a shared-key call takes seconds
+            t = timed(lambda: last.update(out=fn(spec, q, k, v, ctx)))
+            out = last.pop("out")
+            rows = sample_rows(layout, gen)
+            local = fast.dino_local_index(spec, q, k, ctx) if isinstance(spec, DinoTopK) else None
+            err = rel_err(out[0][:, rows], oracle(spec, layout, rows, q, k, v, local))
+        except torch.cuda.OutOfMemoryError as exc:
+            row["error"] = f"out of memory: {str(exc).splitlines()[0]}"
+            bench.record("kinds", row)
+            return
+        except Exception as exc:  # e.g. a kernel that does not compile on this card: recorded, the run goes on
+            row["error"] = f"{type(exc).__name__}: {(str(exc).splitlines() or [''])[0][:300]}"
+            bench.record("kinds", row)
+            return
     flops = spec.flops(layout, HEAD_DIM) * heads
     ideal = flops / (dense["tflops"] * 1e12)
     row.update({"time_s": t, "time_per_head_s": t / heads, "kept_flops": flops, "tflops": flops / t / 1e12,

@@ -6,6 +6,7 @@ They are read at every call, so a benchmark may change one between forwards; :fu
 from __future__ import annotations
 
 import os
+from contextlib import contextmanager
 
 SPARSE_SDPA = "SAF3R_SPARSE_SDPA"
 """The SDPA backends of the kernels' calls on their kept keys (:mod:`saf3r_kernels.attend`)."""
@@ -35,3 +36,19 @@ def check() -> None:
     """Read every variable of :data:`VALUES` (the first bad one raises)."""
     for variable in VALUES:
         read(variable)
+
+
+@contextmanager
+def using(values: dict[str, str]):
+    """``values`` (variable → value) set in the environment for the block; after it each variable is as it was,
+    set to its earlier value or unset. For benchmarks and tests that run a setting other than the caller's."""
+    earlier = {variable: os.environ.get(variable) for variable in values}
+    os.environ.update(values)
+    try:
+        yield
+    finally:
+        for variable, value in earlier.items():
+            if value is None:
+                os.environ.pop(variable, None)
+            else:
+                os.environ[variable] = value

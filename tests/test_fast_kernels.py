@@ -114,6 +114,21 @@ def test_an_unknown_token_schedule_is_one_clear_error(monkeypatch):
     assert tuple(fast.TOKEN_SCHEDULE_TILES) == fast.TOKEN_SCHEDULES  # every schedule has its query tile
 
 
+def test_a_setting_used_for_a_block_is_the_callers_again_after_it(monkeypatch):
+    """``choices.using``: set for the block, then back to the earlier value, or unset where it was, also when the
+    block raises."""
+    from saf3r_kernels import choices
+
+    monkeypatch.setenv(choices.DINO_SCHEDULE, "shared_keys")
+    monkeypatch.delenv(choices.DINO_BLOCK_KERNEL, raising=False)
+    with pytest.raises(RuntimeError, match="inside"):
+        with choices.using({choices.DINO_SCHEDULE: "shared_keys_64", choices.DINO_BLOCK_KERNEL: "lists"}):
+            assert (choices.read(choices.DINO_SCHEDULE), choices.read(choices.DINO_BLOCK_KERNEL)) == (
+                "shared_keys_64", "lists")
+            raise RuntimeError("inside")
+    assert os.environ[choices.DINO_SCHEDULE] == "shared_keys" and choices.DINO_BLOCK_KERNEL not in os.environ
+
+
 def test_the_block_kernel_follows_its_variable_and_a_bad_one_is_one_clear_error(monkeypatch):
     """``auto`` (unset) runs blocks of ``UNION_TILES`` on the union schedule and others on lists, after clamping
     to a frame; ``union`` / ``lists`` name one kernel for every block size."""
@@ -233,15 +248,10 @@ def _dino_case(spec, layout, dtype, heads=2, features=None):
 def _with_env(variable: str, value: str, case, *args):
     """``case(*args)`` with ``$variable`` set to ``value`` (the kernels' choices: ``SAF3R_DINO_SCHEDULE``,
     ``SAF3R_DINO_BLOCK_KERNEL``), the caller's value restored."""
-    saved = os.environ.get(variable)
-    os.environ[variable] = value
-    try:
+    from saf3r_kernels import choices
+
+    with choices.using({variable: value}):
         return case(*args)
-    finally:
-        if saved is None:
-            del os.environ[variable]
-        else:
-            os.environ[variable] = saved
 
 
 def _block_union_builds_no_lists_case():
