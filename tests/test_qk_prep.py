@@ -381,3 +381,44 @@ def test_qk_prep_bench_runs_on_a_tiny_layer(tmp_path):
 
 if __name__ == "__main__":
     interpreter_child.run_cases(_interpreter_cases())
+
+
+def test_position_counts_read_each_positions_tensor_once(monkeypatch):
+    """Views of one positions tensor (what a forward's layers hand over) are read from the device once; another
+    tensor, another view geometry, or an in-place change (where torch tracks versions) is read again."""
+    from saf3r_adapters.kit import attention
+
+    reads = []
+    monkeypatch.setattr(attention, "read_position_count", lambda pos: reads.append(1) or int(pos.max()) + 1)
+    counts = attention.PositionCounts()
+    with torch.inference_mode():
+        pos = torch.randint(0, 37, (1, 6 * 10, 2))
+        for _ in range(3):  # as the layers of one forward: a new view each time
+            assert counts(pos.view(6, 10, 2)) == int(pos.max()) + 1
+            assert counts(pos.view(1, 60, 2)) == int(pos.max()) + 1
+        assert len(reads) == 2
+        assert counts(pos.clone()) == int(pos.max()) + 1 and len(reads) == 3
+    grid = torch.arange(12).view(3, 4)
+    assert counts(grid.view(12)) == 12 and len(reads) == 4
+    assert counts(grid[:1]) == 4 and len(reads) == 5
+    grid[2, 3] = 40
+    assert counts(grid.view(12)) == 41 and len(reads) == 6
+
+
+def test_patched_forward_opens_position_counts_for_its_input_only(toy_registry, toy_model):
+    """A patch answers ``position_count`` from one :class:`PositionCounts` per input during its forward, and
+    nothing is remembered outside it (removed, or between forwards)."""
+    import saf3r_adapters as saf3r
+    from saf3r_adapters.kit import attention
+
+    seen = []
+    adapter = toy_registry.resolve(toy_model)
+    args, kwargs = adapter.example_inputs(toy_model, 2, adapter.tiny_image_hw)
+    layer = adapter.global_sites(toy_model)[0].module
+    layer.register_forward_pre_hook(lambda module, inputs: seen.append(attention._POSITION_COUNTS.get()))
+    with torch.no_grad(), saf3r.patch(toy_model, "dense"):
+        toy_model(*args, **kwargs)
+        assert attention._POSITION_COUNTS.get() is None
+        toy_model(*args, **kwargs)
+    assert len(seen) == 2 and all(isinstance(c, attention.PositionCounts) for c in seen) and seen[0] is not seen[1]
+    assert attention._POSITION_COUNTS.get() is None

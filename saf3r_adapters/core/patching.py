@@ -15,7 +15,7 @@ from saf3r_adapters.core.loading import load_profile
 from saf3r_adapters.core.overrides import InstanceOverrides
 from saf3r_adapters.core.profile import Profile
 from saf3r_adapters.core.registry import get_registry
-from saf3r_adapters.kit.attention import prep_switched_forward, sdpa
+from saf3r_adapters.kit.attention import begin_input_positions, end_input_positions, prep_switched_forward, sdpa
 
 _PATCHED: "weakref.WeakKeyDictionary[nn.Module, PatchHandle]" = weakref.WeakKeyDictionary()
 
@@ -57,6 +57,7 @@ class PatchHandle(InstanceOverrides):
         self.last_layout: TokenLayout | None = None
         self.last_anchor: torch.Tensor | None = None
         self._context: KernelContext | None = None
+        self._positions = None  # the input's position counts (kit.attention.PositionCounts), open during its forward
         super().__init__(_PATCHED, model)
         try:
             self._install(attend_factory)
@@ -108,9 +109,17 @@ class PatchHandle(InstanceOverrides):
         self.last_layout = self.adapter.token_layout(self.model, args, kwargs)
         self.last_anchor = None
         self._context = KernelContext(self.last_layout)
+        self._end_positions()  # a forward that raised never reached _end_input
+        self._positions = begin_input_positions()
 
     def _end_input(self, module, args, output):
         self._context = None  # frees the per-input indices
+        self._end_positions()
+
+    def _end_positions(self) -> None:
+        if self._positions is not None:
+            end_input_positions(self._positions)
+            self._positions = None
 
     def _require_context(self) -> KernelContext:
         if self._context is None:
@@ -159,6 +168,7 @@ class PatchHandle(InstanceOverrides):
         """The modules' own forwards back and no hooks (:meth:`remove` calls it); the input's context dropped."""
         super().undo_overrides()
         self._context = None
+        self._end_positions()
 
     def __repr__(self):
         state = "active" if self.active else "removed"

@@ -4,6 +4,7 @@ from __future__ import annotations
 import importlib.util
 import os
 import warnings
+from contextvars import ContextVar, Token
 from typing import TYPE_CHECKING, Callable
 
 import torch
@@ -87,7 +88,7 @@ def fused_qk_prep(attn: nn.Module, cast_qk_to_v: bool = False) -> Callable | Non
             # else what the norm returns under the caller's autocast (CUDA's runs layer_norm in fp32, the CPU's
             # does not), found by norming one token.
             table_dtype = out_dtype if cast_qk_to_v else attn.q_norm(like[:, :1, :1]).dtype
-            cos, sin = tables(head_dim // 2, int(pos.max()) + 1, like.device, table_dtype)  # upstream's own cache
+            cos, sin = tables(head_dim // 2, position_count(pos), like.device, table_dtype)  # upstream's own cache
             rope_args = (cos, sin, pos)
 
         def one(x, norm):
@@ -97,6 +98,67 @@ def fused_qk_prep(attn: nn.Module, cast_qk_to_v: bool = False) -> Callable | Non
         return lambda q, k: (one(q, attn.q_norm), one(k, attn.k_norm))
 
     return prep
+
+
+class PositionCounts:
+    """``int(pos.max()) + 1``, the RoPE table length that covers ``pos``, for the positions tensors of one input: read
+    from the device once per tensor, not in every layer. A forward's layers hand over views of the same positions;
+    a view matches a remembered one on the same memory (data pointer, storage offset, shape, strides) and, where torch
+    tracks it (not for inference tensors, which nothing changes in a forward), the same version. The remembered
+    tensors are kept alive for the input, so no other tensor can take their memory meanwhile.
+
+    Why: reading the max is a host-device sync. One in every attention layer kept the host from running ahead of
+    the GPU, so each one-time cost of a first forward (cuDNN plans for new SDPA shapes, CUDA's lazy loading of a
+    kernel) stalled the GPU instead of overlapping the work queued before it (BENCHMARKS.md, runs 29–31).
+    """
+
+    def __init__(self):
+        self._seen: list[tuple[torch.Tensor, tuple, int | None, int]] = []
+
+    def __call__(self, pos: torch.Tensor) -> int:
+        where = (pos.device, pos.untyped_storage().data_ptr(), pos.storage_offset(), tuple(pos.shape), pos.stride())
+        version = _version(pos)
+        for _, seen_where, seen_version, count in self._seen:
+            if seen_where == where and seen_version == version:
+                return count
+        count = read_position_count(pos)
+        self._seen.append((pos, where, version, count))
+        return count
+
+
+_POSITION_COUNTS: ContextVar[PositionCounts | None] = ContextVar("saf3r_position_counts", default=None)
+
+
+def begin_input_positions() -> Token:
+    """Remember position counts (:class:`PositionCounts`) until :func:`end_input_positions`: a patch opens this for
+    each input of its model, around the forward that every patched layer runs in."""
+    return _POSITION_COUNTS.set(PositionCounts())
+
+
+def end_input_positions(token: Token) -> None:
+    """Forget the input's position counts and the tensors they keep alive."""
+    try:
+        _POSITION_COUNTS.reset(token)
+    except ValueError:  # another context or thread opened it: just close it
+        _POSITION_COUNTS.set(None)
+
+
+def position_count(pos: torch.Tensor) -> int:
+    """The RoPE table length for ``pos``: the open input's :class:`PositionCounts`, else read now."""
+    counts = _POSITION_COUNTS.get()
+    return read_position_count(pos) if counts is None else counts(pos)
+
+
+def read_position_count(pos: torch.Tensor) -> int:
+    """``int(pos.max()) + 1``, read from the device (a sync)."""
+    return int(pos.max()) + 1
+
+
+def _version(x: torch.Tensor) -> int | None:
+    try:
+        return x._version
+    except RuntimeError:  # an inference tensor has no version counter
+        return None
 
 
 def fused_prep_applies(attn: nn.Module) -> bool:
