@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import torch
 
+from . import no_autocast
 from .layout import TokenLayout
 from .specs import AnchorFrame, DinoTopK, QProbeTopK, Stride
 
@@ -49,13 +50,13 @@ def extra_keys_for(spec: QProbeTopK, ctx, device) -> torch.Tensor:
 
 
 def qprobe_scores(q: torch.Tensor, k: torch.Tensor) -> torch.Tensor:
-    """``[B, H, N]`` key scores q̄·k with q̄ the mean query of each head: exactly the column mean of QKᵀ (fp32),
-    in key chunks so no fp32 copy of q or k is made."""
+    """``[B, H, N]`` key scores q̄·k with q̄ the mean query of each head: exactly the column mean of QKᵀ (fp32,
+    also under the caller's autocast), in key chunks so no fp32 copy of q or k is made."""
     q_mean = q.mean(dim=2, dtype=torch.float32).unsqueeze(-1)  # [B, H, D, 1]
     scores = torch.empty(k.shape[:3], dtype=torch.float32, device=k.device)
     for start in range(0, k.shape[2], QPROBE_CHUNK):
         chunk = k[:, :, start:start + QPROBE_CHUNK]
-        scores[:, :, start:start + chunk.shape[2]] = (chunk.float() @ q_mean).squeeze(-1)
+        scores[:, :, start:start + chunk.shape[2]] = no_autocast.matmul(chunk.float(), q_mean).squeeze(-1)
     return scores
 
 
@@ -82,8 +83,8 @@ def per_frame_topk(queries: torch.Tensor, keys: torch.Tensor, topk: int,
         queries: ``[B, Nq, C]`` query features.
         keys: ``[B, S, P, C]`` key features per frame.
     Returns:
-        ``[B, Nq, S, topk]`` patch indices (0..P-1) inside each frame, by decreasing similarity (dot product), in
-        ``dtype``.
+        ``[B, Nq, S, topk]`` patch indices (0..P-1) inside each frame, by decreasing similarity (dot product in
+        the features' dtype, also under the caller's autocast), in ``dtype``.
     Computed in query chunks, so memory is O(chunk_bytes + Nq·S·topk).
     """
     b, nq, c = queries.shape
@@ -93,7 +94,7 @@ def per_frame_topk(queries: torch.Tensor, keys: torch.Tensor, topk: int,
     rows = max(1, chunk_bytes // max(1, b * s * p * 4))
     out = torch.empty(b, nq, s, topk, dtype=dtype, device=queries.device)
     for start in range(0, nq, rows):
-        sim = torch.bmm(queries[:, start:start + rows], keys_flat).view(b, -1, s, p)
+        sim = no_autocast.matmul(queries[:, start:start + rows], keys_flat).view(b, -1, s, p)
         out[:, start:start + rows] = sim.topk(topk, dim=-1).indices
     return out
 

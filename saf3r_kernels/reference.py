@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import torch
 
-from . import indices
+from . import indices, no_autocast
 from .attend import attend
 from .context import KernelContext
 from .specs import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, OwnFrame, QProbeTopK, Skip,
@@ -63,9 +63,10 @@ def broadcast_anchor(spec: BroadcastAnchor, q, k, v, ctx: KernelContext):
     b, h, n, d = q.shape
     s, t = lay.num_frames, lay.tokens_per_frame
     a0, a1 = lay.frame_range(lay.anchor_frame)
-    scores = (q[:, :, a0:a1].float() @ k[:, :, a0:a1].float().transpose(-1, -2)) * d ** -0.5
+    scores = no_autocast.matmul(q[:, :, a0:a1].float(), k[:, :, a0:a1].float().transpose(-1, -2)) * d ** -0.5
     attn = scores.softmax(dim=-1)  # [B, H, T, T]
-    out = (attn[:, :, None] @ v[:, :, :s * t].float().reshape(b, h, s, t, d)).reshape(b, h, s * t, d).to(v.dtype)
+    out = no_autocast.matmul(attn[:, :, None], v[:, :, :s * t].float().reshape(b, h, s, t, d))
+    out = out.reshape(b, h, s * t, d).to(v.dtype)
     if lay.global_tokens:
         out = torch.cat([out, attend(q[:, :, s * t:], k, v)], dim=2)
     return out
@@ -109,9 +110,9 @@ def block_members(key_index: torch.Tensor, layout, block: int) -> tuple[torch.Te
 def _masked_attention(q_rows, k, v, allowed):
     """Attention of ``q_rows [B, H, m, D]`` over all keys with ``allowed [B, m, N]``, softmax in fp32."""
     d = q_rows.shape[-1]
-    scores = (q_rows.float() @ k.float().transpose(-1, -2)) * d ** -0.5
+    scores = no_autocast.matmul(q_rows.float(), k.float().transpose(-1, -2)) * d ** -0.5
     attn = scores.masked_fill(~allowed[:, None], float("-inf")).softmax(dim=-1)
-    return (attn @ v.float()).to(v.dtype)
+    return no_autocast.matmul(attn, v.float()).to(v.dtype)
 
 
 def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):

@@ -213,3 +213,25 @@ def test_only_qk_source_indices_are_built_from_a_heads_qk():
     assert built_from_qk(DinoTopK(topk=8, source="qk", mode="block").index_key)
     assert not built_from_qk(DinoTopK(topk=8).index_key)
     assert not built_from_qk(Stride(4).index_key) and not built_from_qk(None)
+
+
+def test_every_kind_gives_under_the_callers_bf16_autocast_what_it_gives_without():
+    """A patched layer runs inside the model's autocast. Kernels that compute in fp32 on purpose (q-probe's selection
+    scores, broadcast_anchor's logits, the per-query reference's) keep doing so under it, so a bf16 layer's output
+    is bitwise the one without autocast (a bf16 product there flipped q-probe's Top-K and rounded the logits). The
+    reference of every kind, and the fast path of those that run on the CPU (all but Triton's dino_topk)."""
+    from saf3r_kernels import fast
+
+    q, k, v, dino = qkv(len(MIXED), torch.bfloat16)
+    fast_paths = {BroadcastAnchor: fast.broadcast_anchor, Stride: fast.shared_keys, AnchorFrame: fast.shared_keys,
+                  OwnFrame: fast.own_frame}
+    runs = {"reference": lambda ctx: run_layer(LayerPlan(MIXED), q, k, v, ctx, backend="reference")}
+    for head, spec in enumerate(MIXED):
+        if type(spec) in fast_paths:
+            runs[f"fast {spec.label}"] = lambda ctx, h=head, s=spec: fast_paths[type(s)](
+                s, *(x[:, h:h + 1] for x in (q, k, v)), ctx)
+    for name, run in runs.items():
+        plain = run(KernelContext(LAYOUT, dino))
+        with torch.autocast("cpu", dtype=torch.bfloat16):
+            under = run(KernelContext(LAYOUT, dino))
+        torch.testing.assert_close(under, plain, rtol=0, atol=0, msg=name)
