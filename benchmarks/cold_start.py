@@ -45,7 +45,9 @@ Reported per process and configuration: the first and second forward's latency (
 synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; each forward's time
 by region (``regions_s``: the e2e benchmark's regions, i.e. the global-attention modules, the adapter's timing
 regions and the DINO index builders, plus ``park``, saf3r moving its per-input tensors to pinned host memory, whose
-first call at a new size allocates it), so that a first forward's excess over the second has a place; the number of
+first call at a new size allocates it), so that a first forward's excess over the second has a place; each
+forward's Triton launches by kernel (``triton_launches``: calls, host seconds of the first call and of all, by
+:class:`LaunchTimer`; a process's first calls find each kernel in the disk cache and load it); the number of
 kernels in the cache; the SDPA calls of a first forward and their distinct shapes (q, k, v), which cuDNN plans one
 each; of those, the calls in the BSHD layout the AVOID_RECOMPILE path takes and their distinct keys with the
 sequence lengths rounded up to powers of two (what that path plans; the model's own dense calls are not BSHD).
@@ -70,7 +72,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from contextlib import nullcontext
+from contextlib import contextmanager, nullcontext
 from pathlib import Path
 
 from saf3r_kernels.pinned import OPT_OUT, with_host_register
@@ -138,8 +140,12 @@ def child(args) -> dict:
     for region, modules in region_modules(adapter, model).items():
         timer.time_modules(region, modules)
 
+    launches = triton_launch_timer()
+
     def forward():
         timer.reset()
+        if launches is not None:
+            launches.take()
         if cuda:
             torch.cuda.synchronize()
             start, end = torch.cuda.Event(enable_timing=True), torch.cuda.Event(enable_timing=True)
@@ -157,7 +163,10 @@ def child(args) -> dict:
         regions = timer.totals()
         event_s = start.elapsed_time(end) / 1e3 if cuda else host_s
         regions["other"] = untimed_seconds(event_s, regions, (*INSIDE_GLOBAL_ATTENTION, "park"))  # park: inside too
-        return {"event_s": event_s, "host_s": host_s, "regions_s": regions}
+        result = {"event_s": event_s, "host_s": host_s, "regions_s": regions}
+        if launches is not None:
+            result["triton_launches"] = launches.take()
+        return result
 
     op_diff = int(os.environ.get(OP_DIFF) or 0)
     backends = nullcontext()
@@ -168,7 +177,8 @@ def child(args) -> dict:
     record["sdpa"] = args.sdpa
     record["sparse_sdpa"] = sparse_sdpa_choice()  # as this process reads it
     with backends, timer.time_functions("dino_index", index_functions()), \
-            timer.time_functions("park", [(KernelContext, "park")]):
+            timer.time_functions("park", [(KernelContext, "park")]), \
+            (launches.installed() if launches is not None else nullcontext()):
         for label in args.order.split(","):
             handle = saf3r.patch(model, profile, adapter=adapter) if label == "saf3r" else nullcontext()
             with handle:
@@ -224,6 +234,49 @@ def excess_by_op(first: dict, second: dict, top: int, excess_s: float) -> dict:
     rows.sort(key=lambda row: row["excess_s"], reverse=True)
     host_excess = sum(row["host_first_s"] - row["host_second_s"] for row in rows)
     return {"op_diff": rows[:top], "unattributed_first_minus_second_s": excess_s - host_excess}
+
+
+class LaunchTimer:
+    """Host seconds of every call of ``cls.<method>`` by the callee's name while installed (:meth:`installed`):
+    ``{name: {"calls", "first_call_s", "host_s"}}``, cleared by :meth:`take`. On Triton's ``JITFunction.run`` this
+    is each kernel's launch path, whose first call in a process finds the kernel in the disk cache and loads it."""
+
+    def __init__(self, cls, method: str = "run", name=lambda fn: getattr(getattr(fn, "fn", fn), "__name__", "?")):
+        self.cls, self.method, self.name = cls, method, name
+        self.calls: dict[str, dict] = {}
+
+    @contextmanager
+    def installed(self):
+        real = getattr(self.cls, self.method)
+
+        def timed(instance, *args, **kwargs):
+            start = time.perf_counter()
+            try:
+                return real(instance, *args, **kwargs)
+            finally:
+                seconds = time.perf_counter() - start
+                entry = self.calls.setdefault(self.name(instance), {"calls": 0, "first_call_s": seconds, "host_s": 0.0})
+                entry["calls"] += 1
+                entry["host_s"] += seconds
+
+        setattr(self.cls, self.method, timed)
+        try:
+            yield self
+        finally:
+            setattr(self.cls, self.method, real)
+
+    def take(self) -> dict:
+        calls, self.calls = self.calls, {}
+        return calls
+
+
+def triton_launch_timer():
+    """A :class:`LaunchTimer` on Triton's kernel launch path, or None without Triton."""
+    try:
+        from triton.runtime.jit import JITFunction
+    except ImportError:
+        return None
+    return LaunchTimer(JITFunction)
 
 
 def _round_up_power2(n: int) -> int:

@@ -101,3 +101,25 @@ def test_cold_start_runs_only_the_processes_named(tmp_path):
     assert list(k for k in runs if k.startswith(("empty", "warm"))) == [
         "empty_cache", "warm_cache_dense_first_sparse_flash"]  # the fixed order, not the order named
     assert runs["warm_cache_dense_first_sparse_flash"]["sparse_sdpa"] == "flash"
+
+
+def test_the_launch_timer_records_each_callees_calls_while_installed_and_restores_the_method():
+    import cold_start
+
+    class Kernel:
+        def __init__(self, name):
+            self.__name__ = name
+
+        def run(self, x, grid=None):
+            return x + 1
+
+    a, b = Kernel("a"), Kernel("b")
+    timer = cold_start.LaunchTimer(Kernel)
+    real = Kernel.run
+    with timer.installed():
+        assert a.run(1) == 2 and a.run(2, grid=(1,)) == 3 and b.run(0) == 1
+    assert Kernel.run is real and a.run(5) == 6
+    calls = timer.take()
+    assert {name: entry["calls"] for name, entry in calls.items()} == {"a": 2, "b": 1}
+    assert all(0 <= entry["first_call_s"] <= entry["host_s"] for entry in calls.values())
+    assert timer.take() == {}
