@@ -17,6 +17,8 @@ from functools import cached_property
 
 import torch
 
+from .pinned import to_device
+
 
 @dataclass(frozen=True)
 class TokenLayout:
@@ -71,11 +73,11 @@ class TokenLayout:
 
     def patch_index(self, device=None) -> torch.Tensor:
         """Sequence positions of the patch tokens, ``[S, P]`` (frame-major, row-major grid)."""
-        return self._patch_index.to(device)
+        return to_device(self._patch_index, device)
 
     def special_index(self, device=None) -> torch.Tensor:
         """Sorted sequence positions of all special and global tokens, ``[num_special]``."""
-        return self._special_index.to(device)
+        return to_device(self._special_index, device)
 
     def anchor_index(self, device=None) -> torch.Tensor:
         """Sequence positions of the anchor frame's tokens, ``[tokens_per_frame]``."""
@@ -86,7 +88,7 @@ class TokenLayout:
         """Boolean ``[N]``: True where the token is a patch token."""
         mask = torch.zeros(self.num_tokens, dtype=torch.bool)
         mask[self._patch_index.flatten()] = True
-        return mask.to(device)
+        return to_device(mask, device)
 
     def patch_groups(self, size: int, device=None) -> torch.Tensor:
         """``[S·ceil(P/size), size]`` patch numbers (``frame·P + patch``, -1 = padding) of spatially compact groups
@@ -107,7 +109,7 @@ class TokenLayout:
         padded[:p] = order.argsort()  # the keys are distinct, so the order is fully determined
         local = padded.view(per_frame, size)
         ids = torch.where(local >= 0, local[None] + (torch.arange(s) * p).view(s, 1, 1), local[None])
-        return ids.view(s * per_frame, size).to(device)
+        return to_device(ids.view(s * per_frame, size), device)
 
     @cached_property
     def _patch_index(self) -> torch.Tensor:

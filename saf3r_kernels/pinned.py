@@ -1,4 +1,5 @@
-"""Pinned host memory for what saf3r parks between global layers: torch's ``cudaHostRegister`` path, set by saf3r.
+"""Pinned host memory for what saf3r parks between global layers (torch's ``cudaHostRegister`` path, set by saf3r),
+and for the layout's tensors on their way to the device (:func:`to_device`).
 
 Why: a process's first park allocates the parked DINO index's pinned memory (2–2.5 GB at 500 frames, a power-of-two
 block above it). With torch's default, ``cudaHostAlloc``, that took 0.49–0.84 s of a new process's first forward at
@@ -65,3 +66,14 @@ def _apply(settings: str) -> bool:
                       f"torch's default cudaHostAlloc (set {CONF_VARIABLES[0]} to choose)", stacklevel=3)
         return False
     return True
+
+
+def to_device(x: torch.Tensor, device) -> torch.Tensor:
+    """``x`` on ``device``; a CPU tensor onto a CUDA device through pinned memory, without waiting for the device.
+
+    Why: a copy from pageable host memory waits for the work queued on the device (a host-device sync), which in the
+    middle of a forward keeps the host from running ahead of the GPU (BENCHMARKS.md, runs 29–31)."""
+    if device is None or torch.device(device).type != "cuda" or x.device.type != "cpu":
+        return x.to(device)
+    use_host_register()  # before saf3r's first pinned block, as for parking
+    return x.pin_memory().to(device, non_blocking=True)
