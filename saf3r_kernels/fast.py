@@ -20,7 +20,7 @@ from __future__ import annotations
 import torch
 import torch.nn.functional as F
 
-from . import choices, indices, no_autocast
+from . import choices, indices
 from .attend import attend
 from .context import KernelContext
 from .kinds import register_fast
@@ -86,9 +86,7 @@ def broadcast_anchor(spec: BroadcastAnchor, q, k, v, ctx: KernelContext):
     lay = ctx.layout
     b, h, _, d = q.shape
     s, t = lay.num_frames, lay.tokens_per_frame
-    a0, a1 = lay.frame_range(lay.anchor_frame)
-    scores = no_autocast.matmul(q[:, :, a0:a1].float(), k[:, :, a0:a1].float().transpose(-1, -2)) * d ** -0.5
-    attn = scores.softmax(dim=-1).to(v.dtype).flatten(0, 1)  # [B·H, T, T]
+    attn = reference.anchor_attention_map(q, k, lay).to(v.dtype).flatten(0, 1)  # [B·H, T, T]
     # One [T, T] × [T, S·D] product per head: the frames side by side as columns.
     v_cols = v[:, :, :s * t].reshape(b * h, s, t, d).transpose(1, 2).reshape(b * h, t, s * d)
     out = torch.bmm(attn, v_cols).view(b * h, t, s, d).transpose(1, 2).reshape(b, h, s * t, d)

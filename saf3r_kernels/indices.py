@@ -13,33 +13,29 @@ TOPK_CHUNK_BYTES = 1 << 28
 QPROBE_CHUNK = 1 << 16
 """Keys per fp32 scoring chunk of q-probe (bounds the fp32 copy of k)."""
 
-# The key sets below depend on the layout only: callers cache them per input (KernelContext.keys).
-
-
-# Built on the CPU and moved without waiting for the device (pinned.to_device): torch.unique on a CUDA tensor is a
+# The key sets below depend on the layout only: callers cache them per input (KernelContext.keys). They are built
+# on the CPU and moved without waiting for the device (pinned.to_device): torch.unique on a CUDA tensor is a
 # host-device sync, which in a forward's later layers would cut the host's lead over the GPU.
-def extra_keys(layout: TokenLayout, keep_special: bool, keep_anchor: bool, device) -> torch.Tensor:
-    """Sorted, unique positions of the kept special tokens and / or anchor frame."""
-    return to_device(_extra_keys(layout, keep_special, keep_anchor), device)
 
 
-def _extra_keys(layout: TokenLayout, keep_special: bool, keep_anchor: bool) -> torch.Tensor:
+def extra_keys(layout: TokenLayout, keep_special: bool, keep_anchor: bool, device=None) -> torch.Tensor:
+    """Sorted, unique positions of the kept special tokens and / or anchor frame, on ``device`` (None: the CPU)."""
     parts = [torch.empty(0, dtype=torch.long)]
     if keep_special:
         parts.append(layout.special_index())
     if keep_anchor:
         parts.append(layout.anchor_index())
-    return torch.unique(torch.cat(parts))
+    return to_device(torch.unique(torch.cat(parts)), device)
 
 
 def static_keys(spec: Stride | AnchorFrame, layout: TokenLayout, device) -> torch.Tensor:
     """Sorted, unique key positions ``[L]`` of a kind whose key set depends on the layout only."""
     if isinstance(spec, Stride):
         own = torch.arange(spec.offset, layout.num_tokens, spec.stride)
-        extra = _extra_keys(layout, spec.keep_special, spec.keep_anchor)
+        extra = extra_keys(layout, spec.keep_special, spec.keep_anchor)
     elif isinstance(spec, AnchorFrame):
         own = layout.anchor_index()
-        extra = _extra_keys(layout, spec.keep_special, False)
+        extra = extra_keys(layout, spec.keep_special, False)
     else:
         raise TypeError(f"static_keys: {spec.kind} has no static key set")
     return to_device(torch.unique(torch.cat([own, extra])), device)  # sorted

@@ -58,13 +58,19 @@ def own_frame(spec: OwnFrame, q, k, v, ctx: KernelContext):
     return out
 
 
+def anchor_attention_map(q, k, layout) -> torch.Tensor:
+    """The anchor frame's own attention map ``softmax(q_a k_aᵀ / √D)``, ``[B, H, T, T]`` in fp32 (both
+    broadcast_anchor paths apply it)."""
+    a0, a1 = layout.frame_range(layout.anchor_frame)
+    scores = no_autocast.matmul(q[:, :, a0:a1].float(), k[:, :, a0:a1].float().transpose(-1, -2))
+    return (scores * q.shape[-1] ** -0.5).softmax(dim=-1)
+
+
 def broadcast_anchor(spec: BroadcastAnchor, q, k, v, ctx: KernelContext):
     lay = ctx.layout
     b, h, n, d = q.shape
     s, t = lay.num_frames, lay.tokens_per_frame
-    a0, a1 = lay.frame_range(lay.anchor_frame)
-    scores = no_autocast.matmul(q[:, :, a0:a1].float(), k[:, :, a0:a1].float().transpose(-1, -2)) * d ** -0.5
-    attn = scores.softmax(dim=-1)  # [B, H, T, T]
+    attn = anchor_attention_map(q, k, lay)  # [B, H, T, T]
     out = no_autocast.matmul(attn[:, :, None], v[:, :, :s * t].float().reshape(b, h, s, t, d))
     out = out.reshape(b, h, s * t, d).to(v.dtype)
     if lay.global_tokens:
