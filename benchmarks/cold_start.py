@@ -1,6 +1,6 @@
 """Cold-process cost of saf3r's kernels: what a user's first forward pays, in fresh processes.
 
-Per model, sixteen child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
+Per model, seventeen child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
 
 1. ``empty_cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
    then dense twice.
@@ -41,19 +41,23 @@ Per model, sixteen child processes (or those `--processes` names) share one Trit
    forward spends beyond the second (``op_diff``), and what no op accounts for (``unattributed_first_minus_second_s``:
    Python, e.g. Triton's launch path). Where a new process's excess goes, op by op.
 13. ``warm_cache_saf3r_only_short_warmup``: as 3, after one saf3r forward on the first :data:`WARMUP_FRAMES`
-   frames of the same inputs (``Adapter.first_frames``), what ``saf3r run`` does by default
-   (``--warmup-frames``): whether a process's one-time costs are paid by a short forward, and what a new frame
+   frames of the same inputs (``Adapter.first_frames``), what ``saf3r run`` did by default up to 2026-12-25
+   (``--warmup-frames``; it now runs 16's warm-up): whether a process's one-time costs are paid by a short forward, and what a new frame
    count still costs its first full forward. The short forward's own time is recorded (``warmup``).
 14. ``warm_cache_saf3r_only_short_warmup_op_diff``: 13 with 12's profiler: what a new frame count still costs, op
    by op, once the process's one-time costs are paid.
 15. ``warm_cache_saf3r_only_short_warmup_sparse_flash``: 13 with 11's ``SAF3R_SPARSE_SDPA=flash`` (no cuDNN plan per
    kept-key shape): what is left without cuDNN's plans, and what flash costs warm at this S.
 16. ``warm_cache_saf3r_only_short_warmup_flash_warmup``: 13 with only its warm-up forward's kept keys on flash
-   (:data:`WARMUP_SPARSE_SDPA`), the timed forwards on the default cuDNN. Run 34 found 1.1–1.5 s of the two-frame
+   (:data:`WARMUP_SPARSE_SDPA`), the timed forwards on the default (cuDNN at every S when runs 35–36 measured it;
+   since then flash up to ``saf3r_kernels.attend.SMALL_FORWARD_TOKENS``): what ``saf3r run`` does. Run 34 found 1.1–1.5 s of the two-frame
    warm-up to be cuDNN planning kept-key shapes of two frames, which a scene of other S never uses; against 13:
    whether a warm-up that plans none of them is that much shorter and leaves the first full forward as it was
    (VGGT's and DA3's own frame attention still load cuDNN's attention in the warm-up; π³'s is upstream's flash, so
    its first forward may pay cuDNN's first use).
+17. ``warm_cache_saf3r_only_short_warmup_flash_warmup_sparse_torch``: 16 with the timed forwards on torch's choice
+   (``SAF3R_SPARSE_SDPA=torch``, cuDNN on Hopper) at every S: 16 as runs 35–36 measured it, against 15 (flash) at
+   the frame counts where the default now takes flash.
 
 Reported per process and configuration: the first and second forward's latency (CUDA events, after a
 synchronize), their ratio, and for process 1 the compile overhead ``first - second`` of saf3r; each forward's time
@@ -127,6 +131,8 @@ PROCESSES = (  # name, at the first S (else the second), forward order, SDPA bac
     ("warm_cache_saf3r_only_short_warmup_sparse_flash", False, "saf3r", "default", "flash",
      {WARMUP: str(WARMUP_FRAMES)}),
     ("warm_cache_saf3r_only_short_warmup_flash_warmup", False, "saf3r", "default", "default",
+     {WARMUP: str(WARMUP_FRAMES), WARMUP_SPARSE_SDPA: "flash"}),
+    ("warm_cache_saf3r_only_short_warmup_flash_warmup_sparse_torch", False, "saf3r", "default", "torch",
      {WARMUP: str(WARMUP_FRAMES), WARMUP_SPARSE_SDPA: "flash"}),
 )
 

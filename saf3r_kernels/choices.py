@@ -16,7 +16,7 @@ DINO_BLOCK_KERNEL = "SAF3R_DINO_BLOCK_KERNEL"
 """Block mode's kernel (:func:`saf3r_kernels.fast.block_kernel`)."""
 
 VALUES = {
-    SPARSE_SDPA: ("default", "flash", "per_head", "8bit"),
+    SPARSE_SDPA: ("default", "torch", "flash", "per_head", "8bit"),
     DINO_SCHEDULE: ("block_diagonal", "shared_keys", "shared_keys_64"),
     DINO_BLOCK_KERNEL: ("auto", "union", "lists"),
 }

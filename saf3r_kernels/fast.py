@@ -50,9 +50,9 @@ def _key_view(spec: Stride | AnchorFrame, layout: TokenLayout) -> slice | None:
 def shared_keys(spec: Stride | AnchorFrame, q, k, v, ctx: KernelContext):
     view = _key_view(spec, ctx.layout)
     if view is not None:
-        return attend(q, k[:, :, view], v[:, :, view])
+        return attend(q, k[:, :, view], v[:, :, view], ctx.layout.num_tokens)
     index = indices.static_keys_for(spec, ctx, q.device)
-    return attend(q, k.index_select(2, index), v.index_select(2, index))
+    return attend(q, k.index_select(2, index), v.index_select(2, index), ctx.layout.num_tokens)
 
 
 # ---- frame-structured kinds -----------------------------------------------------------------------------------
@@ -76,9 +76,9 @@ def own_frame(spec: OwnFrame, q, k, v, ctx: KernelContext):
     qf, kf, vf = (_frames(x, lay) for x in (q, k, v))
     if g:  # every frame also attends the global tokens
         kf, vf = (torch.cat([xf, x[:, :, s * t:].repeat_interleave(s, dim=0)], dim=2) for xf, x in ((kf, k), (vf, v)))
-    out = _unframes(attend(qf, kf, vf), b)
+    out = _unframes(attend(qf, kf, vf, ctx.layout.num_tokens), b)
     if g:
-        out = torch.cat([out, attend(q[:, :, s * t:], k, v)], dim=2)
+        out = torch.cat([out, attend(q[:, :, s * t:], k, v, ctx.layout.num_tokens)], dim=2)
     return out
 
 
@@ -91,7 +91,7 @@ def broadcast_anchor(spec: BroadcastAnchor, q, k, v, ctx: KernelContext):
     v_cols = v[:, :, :s * t].reshape(b * h, s, t, d).transpose(1, 2).reshape(b * h, t, s * d)
     out = torch.bmm(attn, v_cols).view(b * h, t, s, d).transpose(1, 2).reshape(b, h, s * t, d)
     if lay.global_tokens:
-        out = torch.cat([out, attend(q[:, :, s * t:], k, v)], dim=2)
+        out = torch.cat([out, attend(q[:, :, s * t:], k, v, ctx.layout.num_tokens)], dim=2)
     return out
 
 
@@ -248,7 +248,8 @@ def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
     special = ctx.keys("special", lambda: lay.special_index(q.device))
     if special.numel():
         keys = slice(None, None, spec.special_stride)
-        out.index_copy_(2, special, attend(q.index_select(2, special), k[:, :, keys], v[:, :, keys]))
+        out.index_copy_(2, special, attend(q.index_select(2, special), k[:, :, keys], v[:, :, keys],
+                                           ctx.layout.num_tokens))
     extra = special.to(torch.int32) if spec.keep_special else special.new_empty(0, dtype=torch.int32)
     if spec.mode == "token":
         index = dino_local_index(spec, q, k, ctx)

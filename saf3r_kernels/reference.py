@@ -26,7 +26,7 @@ def gather_keys(x: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
 
 
 def dense(spec: Dense, q, k, v, ctx):
-    return attend(q, k, v)
+    return attend(q, k, v, ctx.layout.num_tokens)
 
 
 def skip(spec: Skip, q, k, v, ctx):
@@ -35,12 +35,12 @@ def skip(spec: Skip, q, k, v, ctx):
 
 def shared_keys(spec: Stride | AnchorFrame, q, k, v, ctx: KernelContext):
     index = indices.static_keys_for(spec, ctx, q.device)
-    return attend(q, gather_keys(k, index), gather_keys(v, index))
+    return attend(q, gather_keys(k, index), gather_keys(v, index), ctx.layout.num_tokens)
 
 
 def qprobe_topk(spec: QProbeTopK, q, k, v, ctx: KernelContext):
     index = indices.qprobe_keys(spec, q, k, ctx)
-    return attend(q, gather_keys(k, index), gather_keys(v, index))
+    return attend(q, gather_keys(k, index), gather_keys(v, index), ctx.layout.num_tokens)
 
 
 def own_frame(spec: OwnFrame, q, k, v, ctx: KernelContext):
@@ -52,9 +52,9 @@ def own_frame(spec: OwnFrame, q, k, v, ctx: KernelContext):
     if g:
         kf = torch.cat([kf, k[:, :, s * t:, None].transpose(2, 3).expand(b, h, s, g, d)], dim=3)
         vf = torch.cat([vf, v[:, :, s * t:, None].transpose(2, 3).expand(b, h, s, g, d)], dim=3)
-    out = attend(qf, kf, vf).reshape(b, h, s * t, d)
+    out = attend(qf, kf, vf, ctx.layout.num_tokens).reshape(b, h, s * t, d)
     if g:
-        out = torch.cat([out, attend(q[:, :, s * t:], k, v)], dim=2)
+        out = torch.cat([out, attend(q[:, :, s * t:], k, v, ctx.layout.num_tokens)], dim=2)
     return out
 
 
@@ -74,7 +74,7 @@ def broadcast_anchor(spec: BroadcastAnchor, q, k, v, ctx: KernelContext):
     out = no_autocast.matmul(attn[:, :, None], v[:, :, :s * t].float().reshape(b, h, s, t, d))
     out = out.reshape(b, h, s * t, d).to(v.dtype)
     if lay.global_tokens:
-        out = torch.cat([out, attend(q[:, :, s * t:], k, v)], dim=2)
+        out = torch.cat([out, attend(q[:, :, s * t:], k, v, ctx.layout.num_tokens)], dim=2)
     return out
 
 
@@ -131,7 +131,7 @@ def dino_topk(spec: DinoTopK, q, k, v, ctx: KernelContext):
     special_keys = torch.arange(0, n, spec.special_stride, device=q.device)
     if special.numel():
         out[:, :, special] = attend(
-            q[:, :, special], gather_keys(k, special_keys), gather_keys(v, special_keys))
+            q[:, :, special], gather_keys(k, special_keys), gather_keys(v, special_keys), ctx.layout.num_tokens)
     members = block_members(key_index, lay, spec.block) if spec.mode == "block" else None
     for start in range(0, patch.numel(), QUERY_CHUNK):
         rows = patch[start:start + QUERY_CHUNK]

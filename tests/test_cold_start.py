@@ -1,4 +1,4 @@
-"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the sixteen processes run, each in its order and
+"""``benchmarks/cold_start.py`` in its CPU smoke-test mode (tiny VGGT): the seventeen processes run, each in its order and
 SDPA setting, and the report holds every first/second forward."""
 import json
 import subprocess
@@ -33,7 +33,8 @@ def test_cold_start_cpu_smoke(tmp_path):
                 "warm_cache_saf3r_only_short_warmup": ("saf3r", "default", "default", 3),
                 "warm_cache_saf3r_only_short_warmup_op_diff": ("saf3r", "default", "default", 3),
                 "warm_cache_saf3r_only_short_warmup_sparse_flash": ("saf3r", "default", "flash", 3),
-                "warm_cache_saf3r_only_short_warmup_flash_warmup": ("saf3r", "default", "default", 3)}
+                "warm_cache_saf3r_only_short_warmup_flash_warmup": ("saf3r", "default", "default", 3),
+                "warm_cache_saf3r_only_short_warmup_flash_warmup_sparse_torch": ("saf3r", "default", "torch", 3)}
     for name, (order, sdpa, sparse_sdpa, frames) in expected.items():
         run = runs[name]
         assert (run["order"], run["sdpa"], run["sparse_sdpa"], run["frames"]) == (order, sdpa, sparse_sdpa, frames), \
@@ -54,16 +55,18 @@ def test_cold_start_cpu_smoke(tmp_path):
             assert set(run[label]["first_minus_second_by_region_s"]) == set(run[label]["first"]["regions_s"])
         if "dense" in run:
             assert run["dense"]["sdpa_shapes"] == 3, name  # the DINO encoder's, frame and global attention's shapes
-    # only processes 13-16 run a short warm-up forward first, on the first 2 of their 3 frames, timed by region too,
-    # under the process's kept-key SDPA, except 16's on flash
+    # only processes 13-17 run a short warm-up forward first, on the first 2 of their 3 frames, timed by region too,
+    # under the process's kept-key SDPA, except 16's and 17's on flash
     short = [name for name, run in runs.items() if isinstance(run, dict) and "warmup" in run.get("saf3r", {})]
     assert short == ["warm_cache_saf3r_only_short_warmup", "warm_cache_saf3r_only_short_warmup_op_diff",
                      "warm_cache_saf3r_only_short_warmup_sparse_flash",
-                     "warm_cache_saf3r_only_short_warmup_flash_warmup"]
+                     "warm_cache_saf3r_only_short_warmup_flash_warmup",
+                     "warm_cache_saf3r_only_short_warmup_flash_warmup_sparse_torch"]
     for name in short:
         warmup = runs[name]["saf3r"]["warmup"]
         assert warmup["frames"] == 2 and warmup["host_s"] > 0 and warmup["regions_s"]["park"] > 0
-        assert warmup["sparse_sdpa"] == ("flash" if name.endswith(("_sparse_flash", "_flash_warmup")) else "default")
+        assert warmup["sparse_sdpa"] == ("flash" if name.endswith(("_sparse_flash", "_flash_warmup", "_sparse_torch"))
+                                         else "default")
     assert [name for name, run in runs.items() if isinstance(run, dict) and "op_diff" in run.get("saf3r", {})] == \
         ["warm_cache_saf3r_only_op_diff", "warm_cache_saf3r_only_short_warmup_op_diff"]
     # one call per head for the kernels' kept keys: more calls, no more shapes on this one-stride profile

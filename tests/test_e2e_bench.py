@@ -238,4 +238,4 @@ def test_a_bad_environment_mode_exits_2_with_one_line(monkeypatch, capsys):
         e2e_bench.parse_args(["--out", "x.json", "--device", "cpu"])
     assert exit_info.value.code == 2
     assert capsys.readouterr().err.strip().splitlines()[-1].endswith(
-        "SAF3R_SPARSE_SDPA='fast': expected one of default, flash, per_head, 8bit")
+        "SAF3R_SPARSE_SDPA='fast': expected one of default, torch, flash, per_head, 8bit")

@@ -149,7 +149,8 @@ def test_the_block_kernel_follows_its_variable_and_a_bad_one_is_one_clear_error(
 
 def test_sparse_sdpa_choice_picks_the_backends_and_rejects_an_unknown_one(monkeypatch):
     """``flash`` turns cuDNN off for the kernels' SDPA calls (it plans per shape); ``per_head`` keeps it, one call per
-    head; ``default`` leaves torch's choice."""
+    head; ``torch`` leaves torch's choice; ``default`` is ``flash`` for a forward of up to ``SMALL_FORWARD_TOKENS``
+    tokens and ``torch`` above it or where no token count is given."""
     from saf3r_kernels import attend as attend_module
 
     seen = []
@@ -161,26 +162,32 @@ def test_sparse_sdpa_choice_picks_the_backends_and_rejects_an_unknown_one(monkey
 
     monkeypatch.setattr(attend_module.F, "scaled_dot_product_attention", recording)
     q, k, v = torch.randn(3, 1, 3, 5, 8).unbind(0)
-    for choice in ("default", "flash", "per_head"):
+    small, large = attend_module.SMALL_FORWARD_TOKENS, attend_module.SMALL_FORWARD_TOKENS + 1
+    for choice, tokens, calls in (("torch", None, [(True, 3)]), ("torch", small, [(True, 3)]),
+                                  ("flash", large, [(False, 3)]), ("per_head", small, [(True, 1)] * 3),
+                                  ("default", None, [(True, 3)]), ("default", small, [(False, 3)]),
+                                  ("default", large, [(True, 3)])):
         seen.clear()
         monkeypatch.setenv("SAF3R_SPARSE_SDPA", choice)
-        out = attend_module.attend(q, k, v)
+        out = attend_module.attend(q, k, v, tokens)
         # per_head: each head's own call, so the same math per head; bitwise on this CPU's SDPA
-        assert torch.equal(out, real(q, k, v)) if choice != "flash" else torch.allclose(out, real(q, k, v))
-        assert seen == {"default": [(True, 3)], "flash": [(False, 3)], "per_head": [(True, 1)] * 3}[choice]
+        assert torch.equal(out, real(q, k, v)) if calls[0][0] else torch.allclose(out, real(q, k, v))
+        assert seen == calls, (choice, tokens)
+        assert attend_module.backend_choice(tokens) == ("flash" if not calls[0][0] else
+                                                        "per_head" if choice == "per_head" else "torch")
     with torch.autocast("cpu", dtype=torch.bfloat16):  # per_head's output takes the dtype autocast gives
         monkeypatch.setenv("SAF3R_SPARSE_SDPA", "per_head")
         out = attend_module.attend(q, k, v)
         assert out.dtype == torch.bfloat16 and torch.equal(out, real(q, k, v))
     assert torch.backends.cuda.cudnn_sdp_enabled()  # restored after the call
     monkeypatch.setenv("SAF3R_SPARSE_SDPA", "cudnn")
-    with pytest.raises(ValueError, match="SAF3R_SPARSE_SDPA='cudnn': expected one of default, flash, per_head"):
+    with pytest.raises(ValueError, match="SAF3R_SPARSE_SDPA='cudnn': expected one of default, torch, flash, per_head"):
         attend_module.attend(q, q, q)
 
 
 def test_sparse_sdpa_choice_is_saf3rs_inside_a_models_backend_restriction(monkeypatch):
-    """Inside a model's ``sdpa_kernel`` (π³ allows flash alone for bf16), ``default`` and ``per_head`` allow every
-    backend again for the kept keys, ``flash`` keeps cuDNN off, and the model's restriction is back after the call."""
+    """Inside a model's ``sdpa_kernel`` (π³ allows flash alone for bf16), ``torch``, ``per_head`` and ``default``
+    (here without a token count: torch's choice) allow every backend again for the kept keys, ``flash`` keeps cuDNN off, and the model's restriction is back after the call."""
     from torch.nn.attention import SDPBackend, sdpa_kernel
 
     from saf3r_kernels import attend as attend_module
@@ -196,7 +203,8 @@ def test_sparse_sdpa_choice_is_saf3rs_inside_a_models_backend_restriction(monkey
 
     monkeypatch.setattr(attend_module.F, "scaled_dot_product_attention", recording)
     q, k, v = torch.randn(3, 1, 2, 5, 8).unbind(0)
-    expected = {"default": [(True,) * 4], "per_head": [(True,) * 4] * 2, "flash": [(False, True, True, True)]}
+    expected = {"default": [(True,) * 4], "torch": [(True,) * 4], "per_head": [(True,) * 4] * 2,
+                "flash": [(False, True, True, True)]}
     for choice, calls in expected.items():
         seen.clear()
         monkeypatch.setenv("SAF3R_SPARSE_SDPA", choice)
@@ -205,6 +213,23 @@ def test_sparse_sdpa_choice_is_saf3rs_inside_a_models_backend_restriction(monkey
             assert not torch.backends.cuda.cudnn_sdp_enabled() and not torch.backends.cuda.math_sdp_enabled()
         assert seen == calls, choice
     assert torch.backends.cuda.cudnn_sdp_enabled() and torch.backends.cuda.math_sdp_enabled()
+
+
+def test_a_short_warmup_runs_its_kept_keys_on_flash_unless_the_choice_plans_nothing_per_shape(monkeypatch):
+    """What a warm-up on fewer frames than the scene runs its kept keys with: flash for the cuDNN choices (their
+    plans would be for shapes the scene never calls), the choice itself for flash and 8bit; the environment's by
+    default, a bad value the same error as the kernels'."""
+    from saf3r_kernels.attend import short_warmup_choice
+
+    assert {c: short_warmup_choice(c) for c in ("default", "torch", "per_head", "flash", "8bit")} == {
+        "default": "flash", "torch": "flash", "per_head": "flash", "flash": "flash", "8bit": "8bit"}
+    monkeypatch.delenv("SAF3R_SPARSE_SDPA", raising=False)
+    assert short_warmup_choice() == "flash"
+    monkeypatch.setenv("SAF3R_SPARSE_SDPA", "8bit")
+    assert short_warmup_choice() == "8bit"
+    monkeypatch.setenv("SAF3R_SPARSE_SDPA", "cudnn")
+    with pytest.raises(ValueError, match="SAF3R_SPARSE_SDPA='cudnn': expected one of"):
+        short_warmup_choice()
 
 
 def test_per_head_views_are_bshd_with_a_head_stride_of_d():

@@ -29,6 +29,25 @@ def cpu_table():
     return measure_latency_table("cpu", specs=EVERY_VARIANT, repeats=3)
 
 
+def test_a_table_times_the_kept_keys_as_long_sequences_run_them(monkeypatch):
+    """Under ``$SAF3R_SPARSE_SDPA=default`` the table's kept-key SDPA is torch's choice, as at the long sequences the
+    table prices (its small layout would get flash); another choice is timed as named; the setting is back after."""
+    from saf3r_kernels import attend as attend_module
+
+    chosen = []
+    real = attend_module.backend_choice
+    monkeypatch.setattr(attend_module, "backend_choice", lambda tokens=None: chosen.append(real(tokens)) or chosen[-1])
+    for setting, expected in ((None, "torch"), ("flash", "flash")):
+        if setting is None:
+            monkeypatch.delenv("SAF3R_SPARSE_SDPA", raising=False)
+        else:
+            monkeypatch.setenv("SAF3R_SPARSE_SDPA", setting)
+        chosen.clear()
+        measure_latency_table("cpu", specs=[Stride(4)], repeats=1)
+        assert chosen and set(chosen) == {expected}, setting
+        assert attend_module.sparse_sdpa_choice() == (setting or "default")
+
+
 def test_a_cpu_table_is_measured_and_estimates_by_slowdown(cpu_table, tmp_path):
     table = cpu_table
     assert table.device == device_name("cpu") and table.device.startswith("cpu-")

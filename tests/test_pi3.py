@@ -51,8 +51,9 @@ class TestPi3(UpstreamModelChecks):
 
     def test_kept_keys_get_every_sdpa_backend_and_the_dense_call_keeps_upstreams(self, tiny, monkeypatch):
         """Upstream allows flash alone for bf16 (``FlashAttentionRope``). A patched layer's all-dense call keeps that;
-        the kernels' calls on their kept keys get every backend back (``saf3r_kernels.attend``: cuDNN first on
-        Hopper, faster than flash at the kept keys' shapes), and the upstream state is back after each call."""
+        the kernels' calls on their kept keys get saf3r's choice: every backend back under ``torch`` (cuDNN first on
+        Hopper, faster than flash at the kept keys' shapes), flash with its fallbacks under ``default`` for a
+        forward this small; the upstream state is back after each call."""
         import sys
 
         seen = {"run_layer": [], "attend": []}  # by the function that called SDPA
@@ -72,13 +73,16 @@ class TestPi3(UpstreamModelChecks):
                 return camera_head(*(a.float() if torch.is_tensor(a) else a for a in args), **kwargs)
 
         monkeypatch.setattr(tiny.model.camera_head, "forward", camera_head_in_fp32)
-        for kind in ("dense", "stride"):
-            with tiny.patch(kind, stride=3) if kind == "stride" else tiny.patch(kind):
-                with torch.autocast("cpu", dtype=torch.bfloat16):
-                    tiny.run(tiny.inputs)
-        assert seen["run_layer"] and set(seen["run_layer"]) == {(torch.bfloat16, False, True)}  # the dense plan
-        assert seen["attend"] and set(seen["attend"]) == {(torch.bfloat16, True, True)}  # the stride kernel
-        assert torch.backends.cuda.cudnn_sdp_enabled()
+        for choice, kept_keys_on_cudnn in (("torch", True), ("default", False)):
+            monkeypatch.setenv("SAF3R_SPARSE_SDPA", choice)
+            seen.update(run_layer=[], attend=[])
+            for kind in ("dense", "stride"):
+                with tiny.patch(kind, stride=3) if kind == "stride" else tiny.patch(kind):
+                    with torch.autocast("cpu", dtype=torch.bfloat16):
+                        tiny.run(tiny.inputs)
+            assert seen["run_layer"] and set(seen["run_layer"]) == {(torch.bfloat16, False, True)}  # the dense plan
+            assert seen["attend"] and set(seen["attend"]) == {(torch.bfloat16, kept_keys_on_cudnn, True)}, choice
+            assert torch.backends.cuda.cudnn_sdp_enabled()
 
     def test_build_rejects_unknown_models(self):
         with pytest.raises(Saf3rError, match="unknown model"):

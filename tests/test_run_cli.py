@@ -2,6 +2,7 @@
 clear message and nothing written, and the benchmark readers on tiny datasets written in their layouts."""
 import gzip
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -417,6 +418,50 @@ def test_warm_up_forwards_run_on_the_first_frames_and_the_timed_one_on_all(kitch
         assert result.stats.warmup == 2 and result.stats.to_dict()["warmup_frames"] == warmup_frames
         assert f"after 2 untimed warm-up forward(s) {words} each" in inference.speedup_line(result.stats,
                                                                                            result.stats)
+
+
+def test_a_short_warmup_runs_the_kept_keys_on_flash_and_the_timed_forward_on_the_choice(kitchen, monkeypatch):
+    """The kept keys' SDPA choice each forward's kernels read: flash in a warm-up on fewer frames than the scene
+    (its cuDNN plans would be for shapes the scene never calls), the user's in the timed forward, and the user's in a
+    warm-up on the whole scene; the environment as it was afterwards. An unpatched run is left alone."""
+    needs_da3()
+    from saf3r_kernels import attend as attend_module
+    from saf3r_adapters.running.session import RunSession
+
+    forwards = []  # (frames, the choices its kernels read) per forward
+    real = attend_module.sparse_sdpa_choice
+
+    def recording():
+        if forwards:
+            forwards[-1][1].append(real())
+        return real()
+
+    monkeypatch.setattr(attend_module, "sparse_sdpa_choice", recording)
+    for user in (None, "per_head", "8bit"):
+        if user is None:
+            monkeypatch.delenv("SAF3R_SPARSE_SDPA", raising=False)
+        else:
+            monkeypatch.setenv("SAF3R_SPARSE_SDPA", user)
+        chosen = user or "default"
+        for warmup_frames, warm in ((2, "8bit" if user == "8bit" else "flash"), (None, chosen), (3, chosen)):
+            with RunSession("da3-small", "random", device="cpu", warmup=1, warmup_frames=warmup_frames) as session:
+                session.load()
+                profile = session.resolve_profile("uniform:stride,stride=4")
+                inputs = session.preprocess(sorted(kitchen.iterdir()), 70)
+                forwards.clear()
+                hook = session.model.register_forward_pre_hook(lambda m, args: forwards.append((args[0].shape[1], [])))
+                session.run(inputs, profile)
+                hook.remove()
+            assert [(frames, set(read)) for frames, read in forwards] == [
+                (2 if warmup_frames == 2 else 3, {warm}), (3, {chosen})], (user, warmup_frames)
+            assert os.environ.get("SAF3R_SPARSE_SDPA") == user
+    with RunSession("da3-small", "random", device="cpu", warmup=1) as session:  # unpatched: no kept keys
+        session.load()
+        forwards.clear()
+        hook = session.model.register_forward_pre_hook(lambda m, args: forwards.append((args[0].shape[1], [])))
+        session.run(session.preprocess(sorted(kitchen.iterdir()), 70), None)
+        hook.remove()
+    assert [frames for frames, read in forwards] == [2, 3] and not any(read for frames, read in forwards)
 
 
 @pytest.mark.parametrize("value", ["0", "-1", "two"])

@@ -20,7 +20,8 @@ from typing import Any, Iterable, Sequence
 import torch
 
 from saf3r_kernels import (AnchorFrame, BroadcastAnchor, Dense, DinoTopK, KernelContext, KernelSpec, LayerPlan,
-                           OwnFrame, QProbeTopK, Skip, Stride, TokenLayout, run_layer, spec_from_dict)
+                           OwnFrame, QProbeTopK, Skip, Stride, TokenLayout, choices, run_layer, spec_from_dict)
+from saf3r_kernels.attend import sparse_sdpa_choice
 
 from saf3r_adapters.core.errors import Saf3rError
 
@@ -267,8 +268,14 @@ def measure_latency_table(device: torch.device | str, layout: TokenLayout | None
     the device type (see the module docstring) unless given. Per spec: one first call (timed apart), then the median
     of ``repeats`` calls with the per-input context kept (the steady state: DINO index and lists cached) and, for
     ``dino_topk``, the median of ``repeats`` calls on a fresh context; their difference is the per-input build.
-    Dense SDPA is timed the same way, as the unit.
+    Dense SDPA is timed the same way, as the unit. The kept keys' SDPA runs as at the long sequences the table
+    stands for: under ``$SAF3R_SPARSE_SDPA=default``, torch's choice, not the flash a layout this small would get
+    (``saf3r_kernels.attend.SMALL_FORWARD_TOKENS``).
     """
+    if sparse_sdpa_choice() == "default":
+        with choices.using({choices.SPARSE_SDPA: "torch"}):
+            return measure_latency_table(device, layout, num_heads, head_dim, dtype, backend, repeats, specs,
+                                         progress, seed)
     device = torch.device(device)
     cuda = device.type == "cuda"
     layout = layout or (CUDA_LAYOUT if cuda else CPU_LAYOUT)

@@ -15,14 +15,15 @@ import os
 import sys
 import time
 from contextlib import contextmanager, nullcontext
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, is_dataclass
 from pathlib import Path
 from typing import Any, Iterator
 
 import torch
 from torch import nn
 
-from saf3r_kernels import TokenLayout
+from saf3r_kernels import TokenLayout, choices
+from saf3r_kernels.attend import short_warmup_choice
 
 from saf3r_adapters.core.adapter import Adapter, AttnSite
 from saf3r_adapters.core.errors import Saf3rError
@@ -244,6 +245,23 @@ def _to_device(value, device: torch.device):
     return value
 
 
+def _shapes(*values) -> Any:
+    """The tensor shapes and container lengths of ``values`` (tuples, lists, dicts, dataclasses), nested as they
+    are: equal for two inputs with the same frames, whatever the adapter's input form."""
+    def walk(value):
+        if isinstance(value, torch.Tensor):
+            return tuple(value.shape)
+        if isinstance(value, (tuple, list)):
+            return type(value).__name__, tuple(walk(v) for v in value)
+        if isinstance(value, dict):
+            return tuple((k, walk(v)) for k, v in value.items())
+        if is_dataclass(value) and not isinstance(value, type):
+            return type(value).__name__, tuple(walk(getattr(value, f.name)) for f in fields(value))
+        return None
+
+    return walk(values)
+
+
 @contextmanager
 def _layer_progress(sites: list[AttnSite], label: str, enabled: bool) -> Iterator[None]:
     """A progress bar on stderr advancing once per global-attention layer (``sites``) of the forward."""
@@ -307,7 +325,9 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
     """The timed forward of ``model`` on ``inputs`` (from :meth:`Adapter.preprocess`), after ``warmup`` untimed
     ones, patched with ``profile`` (None: the unpatched upstream model), under autocast to ``dtype`` unless fp32,
     in inference mode. The warm-up forwards run on the first ``warmup_frames`` frames of ``inputs``
-    (:meth:`Adapter.first_frames`; :data:`DEFAULT_WARMUP_FRAMES` says why few are enough), None: on all of them.
+    (:meth:`Adapter.first_frames`; :data:`DEFAULT_WARMUP_FRAMES` says why few are enough), None: on all of them;
+    a warm-up on fewer frames than ``inputs`` runs the kept keys' SDPA on flash where the choice would plan cuDNN
+    (:func:`saf3r_kernels.attend.short_warmup_choice`: its shapes are of no use to the scene).
 
     Returns the :class:`Prediction` and :class:`RunStats` of the timed forward (CUDA synchronized; peak memory of
     the timed forward on CUDA).
@@ -344,8 +364,11 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
         layout_hook = adapter.layout_module(model).register_forward_pre_hook(
             lambda m, a, kw: layout.append(adapter.token_layout(model, a, kw)), with_kwargs=True)
     autocast = (torch.autocast(device_type=device.type, dtype=dtype) if dtype != torch.float32 else nullcontext())
+    # A warm-up on fewer frames calls SDPA at shapes the scene never does: its kept keys skip cuDNN's planning.
+    warm_sdpa = (choices.using({choices.SPARSE_SDPA: short_warmup_choice()})
+                 if handle is not None and _shapes(warm_args, warm_kwargs) != _shapes(args, kwargs) else nullcontext())
     try:
-        with torch.inference_mode(), autocast:
+        with torch.inference_mode(), autocast, warm_sdpa:
             for _ in range(warmup):
                 model(*warm_args, **warm_kwargs)
         if device.type == "cuda":
