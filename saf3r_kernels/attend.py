@@ -39,10 +39,10 @@ SMALL_FORWARD_TOKENS = 200_000
 
 Measured on an H100 (BENCHMARKS.md, runs 35–36; VGGT, π³, DA3-Giant, a new process after the two-frame warm-up):
 cuDNN's plans cost the first forward at a new frame count about 2 s of host time, of which the GPU's queue hides
-less the shorter the forward; flash runs the kept keys 11–17 % slower warm. At 150 frames (156k–205k tokens)
-flash's first forward was 0.98–1.33 s shorter; at 220 frames (229k–286k) the two were within 0.16 s of each other;
-at 300 frames cuDNN's was 0.37–0.58 s shorter, at 500 frames about 2 s. So below about 200 frames of ~1000 tokens
-flash, above it torch's choice (the faster warm forward)."""
+less the shorter the forward; a warm forward on flash is 8–17 % slower. At 150 frames (146k–191k tokens)
+flash's first forward was 0.93–1.33 s shorter; at 220 frames (214k–281k) the two were within 0.16 s of each other;
+at 300 frames (292k–383k) cuDNN's was 0.37–0.58 s shorter, at 500 frames about 2 s. So below about 200 frames of
+~1000 tokens flash, above it torch's choice (the faster warm forward)."""
 
 
 def sparse_sdpa_choice() -> str:
