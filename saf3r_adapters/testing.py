@@ -293,15 +293,21 @@ class AdapterContract:
 
     def test_first_frames(self, saf3r_case: PreparedCase):
         """``first_frames`` (what a short warm-up runs on) gives inputs of that many frames, as many as there are at
-        most, and leaves the scene's inputs as they were."""
+        most, of other shapes than the scene's exactly when they have fewer frames (``run_model`` runs such a warm-up's
+        kept keys on flash), and leaves the scene's inputs as they were."""
+        from saf3r_adapters.running.inference import input_shapes
+
         total = saf3r_case.case.num_frames
         before = flatten_outputs(saf3r_case.inputs)
         for frames in sorted({1, max(1, total - 1), total, total + 1}):
+            first = saf3r_case.adapter.first_frames(saf3r_case.inputs, frames)
             with saf3r_case.patch("dense") as handle:
-                saf3r_case.run(saf3r_case.adapter.first_frames(saf3r_case.inputs, frames))
+                saf3r_case.run(first)
                 layout = handle.last_layout
             assert layout is not None and layout.num_frames == min(frames, total), \
                 f"first_frames(inputs, {frames}) of {total} frames ran {layout}"
+            assert (input_shapes(*first) != input_shapes(*saf3r_case.inputs)) == (frames < total), \
+                f"first_frames(inputs, {frames}) of {total} frames: input_shapes cannot tell it from the scene"
         assert_outputs_equal(flatten_outputs(saf3r_case.inputs), before, "the inputs after first_frames")
 
     def test_dense_profile_is_bitwise_identical(self, saf3r_case: PreparedCase):

@@ -245,9 +245,10 @@ def _to_device(value, device: torch.device):
     return value
 
 
-def _shapes(*values) -> Any:
+def input_shapes(*values) -> Any:
     """The tensor shapes and container lengths of ``values`` (tuples, lists, dicts, dataclasses), nested as they
-    are: equal for two inputs with the same frames, whatever the adapter's input form."""
+    are: equal for two inputs with the same frames, whatever the adapter's input form; how :func:`run_model` tells
+    a warm-up on fewer frames (:meth:`Adapter.first_frames`) from one on the whole scene."""
     def walk(value):
         if isinstance(value, torch.Tensor):
             return tuple(value.shape)
@@ -366,7 +367,7 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
     autocast = (torch.autocast(device_type=device.type, dtype=dtype) if dtype != torch.float32 else nullcontext())
     # A warm-up on fewer frames calls SDPA at shapes the scene never does: its kept keys skip cuDNN's planning.
     warm_sdpa = (choices.using({choices.SPARSE_SDPA: short_warmup_choice()})
-                 if handle is not None and _shapes(warm_args, warm_kwargs) != _shapes(args, kwargs) else nullcontext())
+                 if handle is not None and input_shapes(warm_args, warm_kwargs) != input_shapes(args, kwargs) else nullcontext())
     try:
         with torch.inference_mode(), autocast, warm_sdpa:
             for _ in range(warmup):
