@@ -1,6 +1,7 @@
 """Cold-process cost of saf3r's kernels: what a user's first forward pays, in fresh processes.
 
-Per model, seventeen child processes (or those `--processes` names) share one Triton cache folder (``TRITON_CACHE_DIR``):
+Per model, seventeen child processes (or those `--processes` names) share one Triton cache folder
+(``TRITON_CACHE_DIR``):
 
 1. ``empty_cache``: the folder is new. saf3r forward at ``--frames[0]`` twice (the first compiles every kernel),
    then dense twice.
@@ -42,16 +43,18 @@ Per model, seventeen child processes (or those `--processes` names) share one Tr
    Python, e.g. Triton's launch path). Where a new process's excess goes, op by op.
 13. ``warm_cache_saf3r_only_short_warmup``: as 3, after one saf3r forward on the first :data:`WARMUP_FRAMES`
    frames of the same inputs (``Adapter.first_frames``), what ``saf3r run`` did by default up to 2026-12-25
-   (``--warmup-frames``; it now runs 16's warm-up): whether a process's one-time costs are paid by a short forward, and what a new frame
-   count still costs its first full forward. The short forward's own time is recorded (``warmup``).
+   (``--warmup-frames``; it now runs 16's warm-up): whether a process's one-time costs are paid by a short
+   forward, and what a new frame count still costs its first full forward. The short forward's own time is
+   recorded (``warmup``).
 14. ``warm_cache_saf3r_only_short_warmup_op_diff``: 13 with 12's profiler: what a new frame count still costs, op
    by op, once the process's one-time costs are paid.
 15. ``warm_cache_saf3r_only_short_warmup_sparse_flash``: 13 with 11's ``SAF3R_SPARSE_SDPA=flash`` (no cuDNN plan per
    kept-key shape): what is left without cuDNN's plans, and what flash costs warm at this S.
 16. ``warm_cache_saf3r_only_short_warmup_flash_warmup``: 13 with only its warm-up forward's kept keys on flash
    (:data:`WARMUP_SPARSE_SDPA`), the timed forwards on the default (cuDNN at every S when runs 35–36 measured it;
-   since then flash up to ``saf3r_kernels.attend.SMALL_FORWARD_TOKENS``): what ``saf3r run`` does. Run 34 found 1.1–1.5 s of the two-frame
-   warm-up to be cuDNN planning kept-key shapes of two frames, which a scene of other S never uses; against 13:
+   since then flash up to ``saf3r_kernels.attend.SMALL_FORWARD_TOKENS``): what ``saf3r run`` does. Run 34 found
+   1.1–1.5 s of the two-frame warm-up to be cuDNN planning kept-key shapes of two frames, which a scene of other S
+   never uses; against 13:
    whether a warm-up that plans none of them is that much shorter and leaves the first full forward as it was
    (VGGT's and DA3's own frame attention still load cuDNN's attention in the warm-up; π³'s is upstream's flash, so
    its first forward may pay cuDNN's first use).

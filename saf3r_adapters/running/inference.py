@@ -366,8 +366,8 @@ def run_model(adapter: Adapter, model: nn.Module, inputs: tuple[tuple, dict], pr
             lambda m, a, kw: layout.append(adapter.token_layout(model, a, kw)), with_kwargs=True)
     autocast = (torch.autocast(device_type=device.type, dtype=dtype) if dtype != torch.float32 else nullcontext())
     # A warm-up on fewer frames calls SDPA at shapes the scene never does: its kept keys skip cuDNN's planning.
-    warm_sdpa = (choices.using({choices.SPARSE_SDPA: short_warmup_choice()})
-                 if handle is not None and input_shapes(warm_args, warm_kwargs) != input_shapes(args, kwargs) else nullcontext())
+    short = handle is not None and input_shapes(warm_args, warm_kwargs) != input_shapes(args, kwargs)
+    warm_sdpa = choices.using({choices.SPARSE_SDPA: short_warmup_choice()}) if short else nullcontext()
     try:
         with torch.inference_mode(), autocast, warm_sdpa:
             for _ in range(warmup):
