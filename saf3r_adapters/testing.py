@@ -9,7 +9,7 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import itertools
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any, Callable, Sequence
 
 import pytest
 import torch
@@ -22,6 +22,7 @@ from saf3r_adapters.core.errors import Saf3rError
 from saf3r_adapters.core.loading import uniform_profile
 from saf3r_adapters.core.patching import patch
 from saf3r_adapters.core.profile import Profile
+from saf3r_adapters.kit.nested import flatten_outputs
 
 __all__ = ["AdapterContract", "ContractCase", "PreparedCase", "assert_layout_matches_positions",
            "assert_outputs_equal", "flatten_outputs", "recording_calls", "registered_cases", "relative_change"]
@@ -96,24 +97,6 @@ def registered_cases() -> list[ContractCase]:
 
 
 # ---- output helpers -------------------------------------------------------------------------------------------
-def flatten_outputs(output: Any, prefix: str = "") -> dict[str, torch.Tensor]:
-    """Every tensor in a model output (nested dicts, lists, tuples, dataclasses), keyed by its path
-    (``pose_enc_list.3``)."""
-    if isinstance(output, torch.Tensor):
-        return {prefix or "output": output}
-    items: Any = ()
-    if isinstance(output, Mapping):
-        items = output.items()
-    elif isinstance(output, (list, tuple)):
-        items = enumerate(output)
-    elif dataclasses.is_dataclass(output) and not isinstance(output, type):
-        items = ((f.name, getattr(output, f.name)) for f in dataclasses.fields(output))
-    flat: dict[str, torch.Tensor] = {}
-    for key, value in items:
-        flat.update(flatten_outputs(value, f"{prefix}.{key}" if prefix else str(key)))
-    return flat
-
-
 def assert_outputs_equal(actual: dict[str, torch.Tensor], expected: dict[str, torch.Tensor], what: str) -> None:
     """Same keys, and every tensor bitwise equal (shape, dtype, values)."""
     assert actual.keys() == expected.keys(), f"{what}: output keys {sorted(actual)} != {sorted(expected)}"

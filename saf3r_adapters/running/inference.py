@@ -15,7 +15,7 @@ import os
 import sys
 import time
 from contextlib import contextmanager, nullcontext
-from dataclasses import dataclass, field, fields, is_dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterator
 
@@ -28,6 +28,7 @@ from saf3r_kernels.attend import short_warmup_choice
 from saf3r_adapters.core.adapter import Adapter, AttnSite
 from saf3r_adapters.core.errors import Saf3rError
 from saf3r_adapters.kit.image_files import IMAGE_SUFFIXES, images_in_folder
+from saf3r_adapters.kit.nested import flatten_outputs
 from saf3r_adapters.core.loading import load_profile, uniform_profile
 from saf3r_adapters.core.patching import PatchHandle, patch
 from saf3r_adapters.kit.prediction import Prediction
@@ -245,22 +246,11 @@ def _to_device(value, device: torch.device):
     return value
 
 
-def input_shapes(*values) -> Any:
-    """The tensor shapes and container lengths of ``values`` (tuples, lists, dicts, dataclasses), nested as they
-    are: equal for two inputs with the same frames, whatever the adapter's input form; how :func:`run_model` tells
-    a warm-up on fewer frames (:meth:`Adapter.first_frames`) from one on the whole scene."""
-    def walk(value):
-        if isinstance(value, torch.Tensor):
-            return tuple(value.shape)
-        if isinstance(value, (tuple, list)):
-            return type(value).__name__, tuple(walk(v) for v in value)
-        if isinstance(value, dict):
-            return tuple((k, walk(v)) for k, v in value.items())
-        if is_dataclass(value) and not isinstance(value, type):
-            return type(value).__name__, tuple(walk(getattr(value, f.name)) for f in fields(value))
-        return None
-
-    return walk(values)
+def input_shapes(*values) -> dict[str, tuple[int, ...]]:
+    """The shape of every tensor in ``values`` by its path (:func:`~saf3r_adapters.kit.nested.flatten_outputs`):
+    equal for two inputs with the same frames, whatever the adapter's input form; how :func:`run_model` tells a
+    warm-up on fewer frames (:meth:`Adapter.first_frames`) from one on the whole scene."""
+    return {path: tuple(tensor.shape) for path, tensor in flatten_outputs(values).items()}
 
 
 @contextmanager
