@@ -54,10 +54,9 @@ Per model, seventeen child processes (or those `--processes` names) share one Tr
    (:data:`WARMUP_SPARSE_SDPA`), the timed forwards on the default (cuDNN at every S when runs 35–36 measured it;
    since then flash up to ``saf3r_kernels.attend.SMALL_FORWARD_TOKENS``): what ``saf3r run`` does. Run 34 found
    1.1–1.5 s of the two-frame warm-up to be cuDNN planning kept-key shapes of two frames, which a scene of other S
-   never uses; against 13:
-   whether a warm-up that plans none of them is that much shorter and leaves the first full forward as it was
-   (VGGT's and DA3's own frame attention still load cuDNN's attention in the warm-up; π³'s is upstream's flash, so
-   its first forward may pay cuDNN's first use).
+   never uses; against 13: whether a warm-up that plans none of them is that much shorter and leaves the first full
+   forward as it was (VGGT's and DA3's own frame attention still load cuDNN's attention in the warm-up; π³'s is
+   upstream's flash, so its first forward may pay cuDNN's first use).
 17. ``warm_cache_saf3r_only_short_warmup_flash_warmup_sparse_torch``: 16 with the timed forwards on torch's choice
    (``SAF3R_SPARSE_SDPA=torch``, cuDNN on Hopper) at every S: 16 as runs 35–36 measured it, against 15 (flash) at
    the frame counts where the default now takes flash.
