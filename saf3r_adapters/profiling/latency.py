@@ -4,6 +4,7 @@ tables".
 """
 from __future__ import annotations
 
+import contextlib
 import datetime
 import json
 import math
@@ -272,10 +273,6 @@ def measure_latency_table(device: torch.device | str, layout: TokenLayout | None
     stands for: under ``$SAF3R_SPARSE_SDPA=default``, torch's choice, not the flash a layout this small would get
     (``saf3r_kernels.attend.SMALL_FORWARD_TOKENS``).
     """
-    if sparse_sdpa_choice() == "default":
-        with choices.using({choices.SPARSE_SDPA: "torch"}):
-            return measure_latency_table(device, layout, num_heads, head_dim, dtype, backend, repeats, specs,
-                                         progress, seed)
     device = torch.device(device)
     cuda = device.type == "cuda"
     layout = layout or (CUDA_LAYOUT if cuda else CPU_LAYOUT)
@@ -293,24 +290,27 @@ def measure_latency_table(device: torch.device | str, layout: TokenLayout | None
     def median(fn, make_ctx=None):
         return statistics.median(timer(fn if make_ctx is None else fn(make_ctx())) for _ in range(repeats))
 
-    dense_first = timer(run(Dense(), context()))
-    dense_s = median(run(Dense(), context()))
-    dense_flops = Dense().flops(layout, dim)
-    entries = {}
-    for spec in specs if specs is not None else table_specs():
-        ctx = context()
-        first = timer(run(spec, ctx))
-        steady = median(run(spec, ctx))
-        build = 0.0
-        if isinstance(spec, DinoTopK):
-            fresh = median(lambda c: run(spec, c), context)
-            build = max(0.0, fresh - steady) / (dense_s / heads)
-        entries[spec.label] = LatencyEntry(spec.to_dict(), steady / dense_s, spec.flops(layout, dim) / dense_flops,
-                                           build, first)
-        if progress:
-            print(f"latency {spec.label}: {steady / dense_s:.3g}x dense"
-                  + (f", build {build:.3g} dense heads" if build else "") + f" (first call {first:.2f} s)",
-                  file=sys.stderr, flush=True)
+    long_sequences = (choices.using({choices.SPARSE_SDPA: "torch"}) if sparse_sdpa_choice() == "default"
+                      else contextlib.nullcontext())
+    with long_sequences:
+        dense_first = timer(run(Dense(), context()))
+        dense_s = median(run(Dense(), context()))
+        dense_flops = Dense().flops(layout, dim)
+        entries = {}
+        for spec in specs if specs is not None else table_specs():
+            ctx = context()
+            first = timer(run(spec, ctx))
+            steady = median(run(spec, ctx))
+            build = 0.0
+            if isinstance(spec, DinoTopK):
+                fresh = median(lambda c: run(spec, c), context)
+                build = max(0.0, fresh - steady) / (dense_s / heads)
+            entries[spec.label] = LatencyEntry(spec.to_dict(), steady / dense_s, spec.flops(layout, dim) / dense_flops,
+                                               build, first)
+            if progress:
+                print(f"latency {spec.label}: {steady / dense_s:.3g}x dense"
+                      + (f", build {build:.3g} dense heads" if build else "") + f" (first call {first:.2f} s)",
+                      file=sys.stderr, flush=True)
     return LatencyTable(
         device=device_name(device), layout=layout_to_dict(layout), num_heads=heads, head_dim=dim,
         dtype=str(dtype).removeprefix("torch."), backend=backend, dense_s=dense_s, entries=entries,
