@@ -187,7 +187,8 @@ def test_sparse_sdpa_choice_picks_the_backends_and_rejects_an_unknown_one(monkey
 
 def test_sparse_sdpa_choice_is_saf3rs_inside_a_models_backend_restriction(monkeypatch):
     """Inside a model's ``sdpa_kernel`` (π³ allows flash alone for bf16), ``torch``, ``per_head`` and ``default``
-    (here without a token count: torch's choice) allow every backend again for the kept keys, ``flash`` keeps cuDNN off, and the model's restriction is back after the call."""
+    (here without a token count: torch's choice) allow every backend again for the kept keys, ``flash`` keeps cuDNN
+    off, and the model's restriction is back after the call."""
     from torch.nn.attention import SDPBackend, sdpa_kernel
 
     from saf3r_kernels import attend as attend_module

@@ -92,4 +92,3 @@ class TestPi3(UpstreamModelChecks):
 def test_the_registry_resolves_pi3_models_to_this_adapter():
     model = Pi3Adapter().tiny()
     assert saf3r.get_registry().resolve(model).name == "pi3"
-

@@ -394,7 +394,7 @@ def test_a_run_session_keeps_one_patch_until_the_model_must_run_otherwise(kitche
     assert "get_intermediate_layers" not in vars(vit)
 
 
-def test_warm_up_forwards_run_on_the_first_frames_and_the_timed_one_on_all(kitchen, monkeypatch):
+def test_warm_up_forwards_run_on_the_first_frames_and_the_timed_one_on_all(kitchen):
     """A session's warm-up runs on the scene's first ``warmup_frames`` frames (default 2), then the timed forward on
     every frame; ``None`` warms up on the whole scene; the summary line says which."""
     needs_da3()
@@ -437,6 +437,13 @@ def test_a_short_warmup_runs_the_kept_keys_on_flash_and_the_timed_forward_on_the
         return real()
 
     monkeypatch.setattr(attend_module, "sparse_sdpa_choice", recording)
+
+    def run(session, profile):
+        forwards.clear()
+        hook = session.model.register_forward_pre_hook(lambda m, args: forwards.append((args[0].shape[1], [])))
+        session.run(session.preprocess(sorted(kitchen.iterdir()), 70), profile)
+        hook.remove()
+
     for user in (None, "per_head", "8bit"):
         if user is None:
             monkeypatch.delenv("SAF3R_SPARSE_SDPA", raising=False)
@@ -446,21 +453,13 @@ def test_a_short_warmup_runs_the_kept_keys_on_flash_and_the_timed_forward_on_the
         for warmup_frames, warm in ((2, "8bit" if user == "8bit" else "flash"), (None, chosen), (3, chosen)):
             with RunSession("da3-small", "random", device="cpu", warmup=1, warmup_frames=warmup_frames) as session:
                 session.load()
-                profile = session.resolve_profile("uniform:stride,stride=4")
-                inputs = session.preprocess(sorted(kitchen.iterdir()), 70)
-                forwards.clear()
-                hook = session.model.register_forward_pre_hook(lambda m, args: forwards.append((args[0].shape[1], [])))
-                session.run(inputs, profile)
-                hook.remove()
+                run(session, session.resolve_profile("uniform:stride,stride=4"))
             assert [(frames, set(read)) for frames, read in forwards] == [
                 (2 if warmup_frames == 2 else 3, {warm}), (3, {chosen})], (user, warmup_frames)
             assert os.environ.get("SAF3R_SPARSE_SDPA") == user
     with RunSession("da3-small", "random", device="cpu", warmup=1) as session:  # unpatched: no kept keys
         session.load()
-        forwards.clear()
-        hook = session.model.register_forward_pre_hook(lambda m, args: forwards.append((args[0].shape[1], [])))
-        session.run(session.preprocess(sorted(kitchen.iterdir()), 70), None)
-        hook.remove()
+        run(session, None)
     assert [frames for frames, read in forwards] == [2, 3] and not any(read for frames, read in forwards)
 
 
