@@ -364,10 +364,11 @@ def _per_frame_topk_kernel(
     q_pos = (rows // P) * frame_len + frame_skip + rows % P
     offs_c = tl.arange(0, BC)
     kcols = tl.arange(0, KP)
+    local = tl.arange(0, BN)
     run_v = tl.full([BM, KP], float("-inf"), tl.float32)
     run_i = tl.zeros([BM, KP], tl.int32)
     for n0 in range(0, P, BN):
-        cols = n0 + tl.arange(0, BN)
+        cols = n0 + local
         col_ok = cols < P
         k_pos = frame * frame_len + frame_skip + cols
         s = tl.zeros([BM, BN], tl.float32)
@@ -384,7 +385,10 @@ def _per_frame_topk_kernel(
         new_v = tl.full([BM, KP], float("-inf"), tl.float32)
         new_i = tl.zeros([BM, KP], tl.int32)
         for r in tl.static_range(TOPK):
-            c_max, c_arg = tl.max(s, 1, return_indices=True, return_indices_tie_break_left=True)
+            # The chunk's best as two plain reductions, its value and then the lowest column holding it: cheaper on
+            # the [BM, BN] tile than one arg-max reduction, which carries and tie-breaks the index at every step.
+            c_max = tl.max(s, 1)
+            c_arg = tl.min(tl.where(s == c_max[:, None], local[None, :], BN), 1)
             r_max, r_arg = tl.max(run_v, 1, return_indices=True, return_indices_tie_break_left=True)
             take_chunk = c_max > r_max
             r_idx = tl.sum(tl.where(kcols[None, :] == r_arg[:, None], run_i, 0), 1)
@@ -392,7 +396,8 @@ def _per_frame_topk_kernel(
             win_i = tl.where(take_chunk, (n0 + c_arg).to(tl.int32), r_idx)
             new_v = tl.where(kcols[None, :] == r, win_v[:, None], new_v)
             new_i = tl.where(kcols[None, :] == r, win_i[:, None], new_i)
-            s = tl.where(take_chunk[:, None] & (tl.arange(0, BN)[None, :] == c_arg[:, None]), float("-inf"), s)
+            taken = tl.where(take_chunk, c_arg, BN)  # BN: no column, where the running list's entry won
+            s = tl.where(local[None, :] == taken[:, None], float("-inf"), s)
             run_v = tl.where((~take_chunk)[:, None] & (kcols[None, :] == r_arg[:, None]), float("-inf"), run_v)
         run_v = new_v
         run_i = new_i
