@@ -1,0 +1,113 @@
+"""The per-input DINO Top-K index kernel (``triton_dino.per_frame_topk_rows``, ``source="qk"``: one head's q and k,
+D = 64) at each model's token layout, timed against the same function of other implementations.
+
+``--compare NAME=FILE`` loads FILE as a module (e.g. an earlier commit's ``saf3r_kernels/triton_dino.py``, from
+``git show COMMIT:saf3r_kernels/triton_dino.py > FILE``) and times its ``per_frame_topk_rows`` on the same inputs;
+the JSON records each one's first call (its compile, where the cache is empty), the median of ``--repeats`` timed
+calls (CUDA events) and the share of its index entries that differ from saf3r's.
+
+    PYTHONPATH=. python benchmarks/index_bench.py --out index.json --frames 500 --compare base=/tmp/base.py
+
+``--device cpu`` (under ``TRITON_INTERPRET=1``, fp32, a few frames) is a smoke test of this script.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import torch
+
+from saf3r_kernels import triton_dino
+
+LAYOUTS = {  # tokens per frame, special tokens before the patches, patches: the e2e benchmark's inputs
+    "vggt": (1041, 5, 1036),  # 518×392: 37×28 patches, camera + 4 register tokens
+    "pi3": (1276, 5, 1271),  # 574×434: 41×31 patches, 5 register tokens
+    "da3-giant": (973, 1, 972),  # 504×378: 36×27 patches, the camera token
+}
+TOPK = 4  # the original profiles' DINO heads
+
+
+def load(spec: str):
+    name, _, path = spec.partition("=")
+    if not path:
+        raise SystemExit(f"index_bench: --compare wants NAME=FILE, got {spec!r}")
+    module_spec = importlib.util.spec_from_file_location(f"index_bench_{name}", path)
+    module = importlib.util.module_from_spec(module_spec)
+    module_spec.loader.exec_module(module)
+    return name, module.per_frame_topk_rows
+
+
+def time_calls(fn, repeats: int, device: torch.device) -> tuple[float, list[float], torch.Tensor]:
+    """(first call's seconds, the timed calls' seconds, the output)."""
+    start = time.perf_counter()
+    out = fn()
+    if device.type == "cuda":
+        torch.cuda.synchronize()
+    first = time.perf_counter() - start
+    times = []
+    for _ in range(repeats):
+        if device.type == "cuda":
+            begin, end = torch.cuda.Event(enable_timing=True), torch.cuda.Event(enable_timing=True)
+            begin.record()
+            out = fn()
+            end.record()
+            torch.cuda.synchronize()
+            times.append(begin.elapsed_time(end) / 1e3)
+        else:
+            start = time.perf_counter()
+            out = fn()
+            times.append(time.perf_counter() - start)
+    return first, times, out
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--models", nargs="+", default=list(LAYOUTS), choices=list(LAYOUTS))
+    parser.add_argument("--frames", type=int, default=500)
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--compare", nargs="*", default=[], metavar="NAME=FILE")
+    parser.add_argument("--device", type=torch.device, default=torch.device("cuda"))
+    args = parser.parse_args(argv)
+    others = [load(spec) for spec in args.compare]
+    dtype = torch.bfloat16 if args.device.type == "cuda" else torch.float32  # interpreter: no bf16 tl.dot
+    card = torch.cuda.get_device_name(args.device) if args.device.type == "cuda" else "cpu"
+    record = {"argv": sys.argv[1:], "card": card, "torch": torch.__version__, "frames": args.frames, "topk": TOPK,
+              "dtype": str(dtype), "models": {}}
+    for model in args.models:
+        frame_len, skip, patches = LAYOUTS[model]
+        gen = torch.Generator(device=args.device).manual_seed(0)
+        shape = (1, 16, args.frames * frame_len, 64)  # [B, H, N, D]: head 0's q and k, as the kernels read them
+        q = torch.randn(shape, generator=gen, device=args.device, dtype=dtype)
+        k = torch.randn(shape, generator=gen, device=args.device, dtype=dtype)
+        entries = args.frames * TOPK
+        rows = {}
+        for name, fn in [("saf3r", triton_dino.per_frame_topk_rows), *others]:
+            first, times, out = time_calls(
+                lambda fn=fn: fn(q[:, 0], args.frames, patches, frame_len, skip, TOPK, keys=k[:, 0]),
+                args.repeats, args.device)
+            index = out[..., :entries]
+            base = rows.setdefault("saf3r", {}).get("index", index)
+            rows[name] = {"first_s": first, "times_s": times, "median_s": statistics.median(times),
+                          "differs_from_saf3r": (index != base).float().mean().item(), "index": index}
+            print(f"[{model}] {name}: first {first:.3f} s, median {rows[name]['median_s']:.4f} s, "
+                  f"differs from saf3r's {rows[name]['differs_from_saf3r']:.2e}", flush=True)
+        record["models"][model] = {"tokens_per_frame": frame_len, "special_before": skip, "patches": patches,
+                                   "tokens": args.frames * frame_len,
+                                   "runs": {name: {k: v for k, v in row.items() if k != "index"}
+                                            for name, row in rows.items()}}
+        del q, k, rows
+        if args.device.type == "cuda":
+            torch.cuda.empty_cache()
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(json.dumps(record, indent=1))  # after every model: a cut-off run keeps what it did
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
