@@ -35,7 +35,7 @@ TOPK = 4  # the original profiles' DINO heads
 def load(spec: str):
     name, _, path = spec.partition("=")
     if not path:
-        raise SystemExit(f"index_bench: --compare wants NAME=FILE, got {spec!r}")
+        raise ValueError(f"--compare wants NAME=FILE, got {spec!r}")
     module_spec = importlib.util.spec_from_file_location(f"index_bench_{name}", path)
     module = importlib.util.module_from_spec(module_spec)
     module_spec.loader.exec_module(module)
@@ -74,7 +74,10 @@ def main(argv=None) -> int:
     parser.add_argument("--compare", nargs="*", default=[], metavar="NAME=FILE")
     parser.add_argument("--device", type=torch.device, default=torch.device("cuda"))
     args = parser.parse_args(argv)
-    others = [load(spec) for spec in args.compare]
+    try:
+        others = [load(spec) for spec in args.compare]
+    except (ValueError, OSError) as exc:
+        parser.error(str(exc))  # one line, exit status 2
     dtype = torch.bfloat16 if args.device.type == "cuda" else torch.float32  # interpreter: no bf16 tl.dot
     card = torch.cuda.get_device_name(args.device) if args.device.type == "cuda" else "cpu"
     record = {"argv": sys.argv[1:], "card": card, "torch": torch.__version__, "frames": args.frames, "topk": TOPK,
