@@ -153,7 +153,8 @@ compile; above it the index is chunked matmuls + ``torch.topk`` (:func:`indices.
 def dino_local_index(spec: DinoTopK, q, k, ctx: KernelContext) -> torch.Tensor:
     """``[B, S·P, S, topk]`` per-frame Top-K patch indices (int16 where P < 2**15) of every patch query, computed
     once per input and shared by every head; same selection as :func:`reference.dino_index` (up to ties and the
-    inputs' precision: DINO features are normalized in fp32, then compared in q's dtype)."""
+    inputs' precision: DINO features are normalized in fp32, then compared in q's dtype; the fused kernel ties
+    similarities equal in their 16 highest mantissa bits, :func:`triton_dino.per_frame_topk`)."""
     lay = ctx.layout
     s, p = lay.num_frames, lay.num_patches
 

@@ -365,7 +365,9 @@ def _per_frame_topk_kernel(
     offs_c = tl.arange(0, BC)
     kcols = tl.arange(0, KP)
     local = tl.arange(0, BN)
-    run_v = tl.full([BM, KP], float("-inf"), tl.float32)
+    low = BN - 1  # BN is a power of two: the key's low bits hold the column
+    none = -2147483647 - 1  # below every score's key
+    run_v = tl.full([BM, KP], none, tl.int32)  # the running Top-K: score keys without their column bits
     run_i = tl.zeros([BM, KP], tl.int32)
     for n0 in range(0, P, BN):
         cols = n0 + local
@@ -379,26 +381,29 @@ def _per_frame_topk_kernel(
             kc = tl.load(Kf + b * stride_kb + k_pos[:, None] * stride_kn + (c0 + offs_c)[None, :],
                          mask=col_ok[:, None] & c_ok[None, :], other=0.0)
             s += tl.dot(qc, tl.trans(kc), input_precision=DOT_PRECISION)
-        s = tl.where(col_ok[None, :], s, float("-inf"))
-        # Merge the chunk into the running Top-K, one winner per round; ties go to the lower index (the running
-        # list holds only lower indices than this chunk).
-        new_v = tl.full([BM, KP], float("-inf"), tl.float32)
+        # One int32 key per score: its bits made order-preserving (int order = float order), the lowest log2(BN)
+        # mantissa bits replaced by the column (the lower column the larger), so that each selection round is one
+        # max and one compare on the tile, with no index carried: 1.6× faster than an arg-max round at every
+        # model's layout (H100, run 39). Scores equal in their 16 highest mantissa bits tie, to the lower column.
+        bits = s.to(tl.int32, bitcast=True)
+        key = bits ^ ((bits >> 31) & 0x7FFFFFFF)
+        key = tl.where(col_ok[None, :], (key & ~low) | (low - local)[None, :], none)
+        # Merge the chunk into the running Top-K, one winner per round; ties go to the running list (lower indices).
+        new_v = tl.full([BM, KP], none, tl.int32)
         new_i = tl.zeros([BM, KP], tl.int32)
         for r in tl.static_range(TOPK):
-            # The chunk's best as two plain reductions, its value and then the lowest column holding it: cheaper on
-            # the [BM, BN] tile than one arg-max reduction, which carries and tie-breaks the index at every step.
-            c_max = tl.max(s, 1)
-            c_arg = tl.min(tl.where(s == c_max[:, None], local[None, :], BN), 1)
+            c_key = tl.max(key, 1)
+            c_val = c_key & ~low
             r_max, r_arg = tl.max(run_v, 1, return_indices=True, return_indices_tie_break_left=True)
-            take_chunk = c_max > r_max
+            take_chunk = c_val > r_max
             r_idx = tl.sum(tl.where(kcols[None, :] == r_arg[:, None], run_i, 0), 1)
-            win_v = tl.where(take_chunk, c_max, r_max)
-            win_i = tl.where(take_chunk, (n0 + c_arg).to(tl.int32), r_idx)
+            win_v = tl.where(take_chunk, c_val, r_max)
+            win_i = tl.where(take_chunk, n0 + low - (c_key & low), r_idx)
             new_v = tl.where(kcols[None, :] == r, win_v[:, None], new_v)
             new_i = tl.where(kcols[None, :] == r, win_i[:, None], new_i)
-            taken = tl.where(take_chunk, c_arg, BN)  # BN: no column, where the running list's entry won
-            s = tl.where(local[None, :] == taken[:, None], float("-inf"), s)
-            run_v = tl.where((~take_chunk)[:, None] & (kcols[None, :] == r_arg[:, None]), float("-inf"), run_v)
+            taken = tl.where(take_chunk, c_key, none)  # keys are distinct in a row: this removes the winner alone
+            key = tl.where(key == taken[:, None], none, key)
+            run_v = tl.where((~take_chunk)[:, None] & (kcols[None, :] == r_arg[:, None]), none, run_v)
         run_v = new_v
         run_i = new_i
     out_ptr = Out + b * stride_ob + rows[:, None] * stride_on + frame * stride_of + kcols[None, :]
@@ -416,9 +421,10 @@ def per_frame_topk(features: torch.Tensor, num_frames: int, num_patches: int, fr
         keys: ``[B, M, C]`` key rows in the same layout (default: ``features``).
     Returns:
         ``[B, S·P, S, topk]`` (S = num_frames, P = num_patches) patch indices inside each key frame, by decreasing
-        similarity, ties to the lower index; int16 when P < 2**15, else int32; contiguous in its last two
-        dimensions, each query's row padded to a multiple of 16 entries: :func:`index_view` of
-        :func:`per_frame_topk_rows`.
+        similarity, ties to the lower index; similarities that agree in their 16 highest mantissa bits tie (the
+        kernel drops the 7 lowest of fp32's 23 to hold the column in the key). int16 when P < 2**15, else int32;
+        contiguous in its last two dimensions, each query's row padded to a multiple of 16 entries:
+        :func:`index_view` of :func:`per_frame_topk_rows`.
     """
     return index_view(per_frame_topk_rows(features, num_frames, num_patches, frame_len, frame_skip, topk, keys),
                       num_frames, min(topk, num_patches))

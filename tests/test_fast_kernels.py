@@ -355,15 +355,44 @@ def _query_attention_case(layout, dtype, topk, with_extra, shared_keys=False, co
 
 
 def _topk_case(channels, dtype):
-    """Share of per-frame Top-K indices of the fused kernel that differ from ``indices.per_frame_topk``."""
-    from saf3r_kernels import indices, triton_dino
+    """Share of the fused kernel's per-frame Top-K indices that differ from a float64 stable sort (ties to the lower
+    index). Integer features: every similarity is exact in the kernel's fp32 sums and there are many exact ties."""
+    from saf3r_kernels import triton_dino
 
     gen = torch.Generator().manual_seed(channels)
     s, p = 3, 37
-    feats = torch.randn(2, s * p, channels, generator=gen).to(dtype)
+    feats = torch.randint(-3, 4, (2, s * p, channels), generator=gen).to(dtype)
     got = triton_dino.per_frame_topk(feats, s, p, p, 0, 5)
-    want = indices.per_frame_topk(feats.float(), feats.float().view(2, s, p, channels), 5)
+    sim = (feats.double() @ feats.double().transpose(1, 2)).unflatten(2, (s, p))  # [B, S·P, S, P]
+    want = sim.neg().sort(dim=-1, stable=True).indices[..., :5]
     return (got.long() != want).float().mean().item()
+
+
+def _topk_float_case(dtype):
+    """Share of the fused kernel's indices that differ from ``indices.per_frame_topk`` (torch.topk of the fp32
+    similarities) on random normal features: only where two similarities agree in 16 mantissa bits may they differ."""
+    from saf3r_kernels import indices, triton_dino
+
+    gen = torch.Generator().manual_seed(3)
+    s, p, c = 3, 150, 40
+    feats = torch.randn(1, s * p, c, generator=gen).to(dtype)
+    got = triton_dino.per_frame_topk(feats, s, p, p, 0, 4)
+    want = indices.per_frame_topk(feats.float(), feats.float().view(1, s, p, c), 4)
+    return (got.long() != want).float().mean().item()
+
+
+def _topk_near_tie_case():
+    """Similarities that agree in their 16 highest mantissa bits tie (to the lower index); one more bit apart, the
+    larger wins: 0.0 when both hold."""
+    from saf3r_kernels import triton_dino
+
+    rows = torch.zeros(1, 8, 16)  # one frame of 8 patches; patch 0's similarities to them: the first channel
+    rows[0, :, 0] = -1.0
+    rows[0, 0, 0] = rows[0, 2, 0] = 1.0
+    rows[0, 5, 0] = 1.0 + 2.0 ** -20  # 2^-20 above 1: a tie with patches 0 and 2, after them
+    rows[0, 6, 0], rows[0, 7, 0] = 0.5, 0.5 + 2.0 ** -15  # 2^-15 apart at 0.5: 7 is the larger
+    got = triton_dino.per_frame_topk(rows, 1, 8, 8, 0, 4)
+    return 0.0 if got[0, 0, 0].tolist() == [0, 2, 5, 7] else 1.0
 
 
 def _index_rows_case():
@@ -451,6 +480,9 @@ def _interpreter_cases():
         for channels in TOPK_CHANNELS:
             cases.append((f"per_frame_topk-c{channels}-{tag}",
                           lambda channels=channels, dtype=dtype: _topk_case(channels, dtype), 0.0))
+        cases.append((f"per_frame_topk-random-{tag}", lambda dtype=dtype: _topk_float_case(dtype), 1e-3))
+        if dtype == torch.float32:  # fp16 cannot hold 2^-20 apart
+            cases.append(("per_frame_topk-near_ties", _topk_near_tie_case, 0.0))
     return cases
 
 
