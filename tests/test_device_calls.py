@@ -65,7 +65,7 @@ COMMANDS = step_commands(device_call_block((REPO / "BENCHMARKS.md").read_text())
 
 def test_the_device_calls_are_found():
     calls = {call for call, _ in COMMANDS}
-    assert {"call 1m"} <= calls, calls
+    assert {"call 1n"} <= calls, calls
     assert sum(argv[0] == "python" for _, argv in COMMANDS) >= 3
 
 
