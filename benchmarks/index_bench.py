@@ -89,22 +89,20 @@ def main(argv=None) -> int:
         q = torch.randn(shape, generator=gen, device=args.device, dtype=dtype)
         k = torch.randn(shape, generator=gen, device=args.device, dtype=dtype)
         entries = args.frames * TOPK
-        rows = {}
+        runs, saf3r_index = {}, None
         for name, fn in [("saf3r", triton_dino.per_frame_topk_rows), *others]:
             first, times, out = time_calls(
                 lambda fn=fn: fn(q[:, 0], args.frames, patches, frame_len, skip, TOPK, keys=k[:, 0]),
                 args.repeats, args.device)
-            index = out[..., :entries]
-            base = rows.setdefault("saf3r", {}).get("index", index)
-            rows[name] = {"first_s": first, "times_s": times, "median_s": statistics.median(times),
-                          "differs_from_saf3r": (index != base).float().mean().item(), "index": index}
-            print(f"[{model}] {name}: first {first:.3f} s, median {rows[name]['median_s']:.4f} s, "
-                  f"differs from saf3r's {rows[name]['differs_from_saf3r']:.2e}", flush=True)
+            index = out[..., :entries]  # the rows' padding past S·K is not written
+            saf3r_index = index if saf3r_index is None else saf3r_index
+            runs[name] = {"first_s": first, "times_s": times, "median_s": statistics.median(times),
+                          "differs_from_saf3r": (index != saf3r_index).float().mean().item()}
+            print(f"[{model}] {name}: first {first:.3f} s, median {runs[name]['median_s']:.4f} s, "
+                  f"differs from saf3r's {runs[name]['differs_from_saf3r']:.2e}", flush=True)
         record["models"][model] = {"tokens_per_frame": frame_len, "special_before": skip, "patches": patches,
-                                   "tokens": args.frames * frame_len,
-                                   "runs": {name: {k: v for k, v in row.items() if k != "index"}
-                                            for name, row in rows.items()}}
-        del q, k, rows
+                                   "tokens": args.frames * frame_len, "runs": runs}
+        del q, k, out, index, saf3r_index
         if args.device.type == "cuda":
             torch.cuda.empty_cache()
         args.out.parent.mkdir(parents=True, exist_ok=True)
