@@ -354,17 +354,17 @@ def _query_attention_case(layout, dtype, topk, with_extra, shared_keys=False, co
     return oracle.relative_error(out[:, :, patch], exact), oracle.relative_error(baseline, exact)
 
 
-def _topk_case(channels, dtype):
+def _topk_case(channels, dtype, p=37, topk=5):
     """Share of the fused kernel's per-frame Top-K indices that differ from a float64 stable sort (ties to the lower
     index). Integer features: every similarity is exact in the kernel's fp32 sums and there are many exact ties."""
     from saf3r_kernels import triton_dino
 
     gen = torch.Generator().manual_seed(channels)
-    s, p = 3, 37
+    s = 3
     feats = torch.randint(-3, 4, (2, s * p, channels), generator=gen).to(dtype)
-    got = triton_dino.per_frame_topk(feats, s, p, p, 0, 5)
+    got = triton_dino.per_frame_topk(feats, s, p, p, 0, topk)
     sim = (feats.double() @ feats.double().transpose(1, 2)).unflatten(2, (s, p))  # [B, S·P, S, P]
-    want = sim.neg().sort(dim=-1, stable=True).indices[..., :5]
+    want = sim.neg().sort(dim=-1, stable=True).indices[..., :topk]
     return (got.long() != want).float().mean().item()
 
 
@@ -480,6 +480,9 @@ def _interpreter_cases():
         for channels in TOPK_CHANNELS:
             cases.append((f"per_frame_topk-c{channels}-{tag}",
                           lambda channels=channels, dtype=dtype: _topk_case(channels, dtype), 0.0))
+        # ties across the kernel's 128-key chunks (the running list keeps the lower index), and its largest K
+        cases.append((f"per_frame_topk-p150-{tag}", lambda dtype=dtype: _topk_case(16, dtype, p=150, topk=4), 0.0))
+        cases.append((f"per_frame_topk-k16-{tag}", lambda dtype=dtype: _topk_case(40, dtype, topk=16), 0.0))
         cases.append((f"per_frame_topk-random-{tag}", lambda dtype=dtype: _topk_float_case(dtype), 1e-3))
         if dtype == torch.float32:  # fp16 cannot hold 2^-20 apart
             cases.append(("per_frame_topk-near_ties", _topk_near_tie_case, 0.0))
