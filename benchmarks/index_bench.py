@@ -6,9 +6,11 @@ D = 64) at each model's token layout, timed against the same function of other i
 the JSON records each one's first call (its compile, where the cache is empty), the median of ``--repeats`` timed
 calls (CUDA events) and the share of its index entries that differ from saf3r's.
 
-    PYTHONPATH=. python benchmarks/index_bench.py --out index.json --frames 500 --compare base=/tmp/base.py
+    python benchmarks/index_bench.py --out index.json --frames 500 --upstream-path .upstream --compare base=/tmp/base.py
 
-``--device cpu`` (under ``TRITON_INTERPRET=1``, fp32, a few frames) is a smoke test of this script.
+Each model's layout is its adapter's ``reference_layout`` (the e2e benchmark's input size; ``--upstream-path`` as
+there, for the upstream packages it builds on the meta device). ``--device cpu`` (under ``TRITON_INTERPRET=1``,
+fp32, a few frames) is a smoke test of this script.
 """
 from __future__ import annotations
 
@@ -22,13 +24,10 @@ from pathlib import Path
 
 import torch
 
+from bench_env import card
 from saf3r_kernels import triton_dino
 
-LAYOUTS = {  # tokens per frame, special tokens before the patches, patches: the e2e benchmark's inputs
-    "vggt": (1041, 5, 1036),  # 518×392: 37×28 patches, camera + 4 register tokens
-    "pi3": (1276, 5, 1271),  # 574×434: 41×31 patches, 5 register tokens
-    "da3-giant": (973, 1, 972),  # 504×378: 36×27 patches, the camera token
-}
+MODELS = ("vggt", "pi3", "da3-giant")
 TOPK = 4  # the original profiles' DINO heads
 
 
@@ -68,24 +67,31 @@ def time_calls(fn, repeats: int, device: torch.device) -> tuple[float, list[floa
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, required=True)
-    parser.add_argument("--models", nargs="+", default=list(LAYOUTS), choices=list(LAYOUTS))
+    parser.add_argument("--models", nargs="+", default=list(MODELS))
     parser.add_argument("--frames", type=int, default=500)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--compare", nargs="*", default=[], metavar="NAME=FILE")
     parser.add_argument("--device", type=torch.device, default=torch.device("cuda"))
+    parser.add_argument("--upstream-path", nargs="*", default=[], metavar="DIR")
     args = parser.parse_args(argv)
+    sys.path[:0] = [str(Path(p).resolve()) for p in args.upstream_path]
+    from saf3r_adapters.core.errors import Saf3rError
+    from saf3r_adapters.core.registry import get_registry
+
+    registry = get_registry()
     try:
         others = [load(spec) for spec in args.compare]
-    except (ValueError, OSError) as exc:
+        layouts = {model: registry.adapter_for_model_name(model).reference_layout(model, args.frames)
+                   for model in args.models}
+    except (ValueError, OSError, Saf3rError) as exc:
         parser.error(str(exc))  # one line, exit status 2
     dtype = torch.bfloat16 if args.device.type == "cuda" else torch.float32  # interpreter: no bf16 tl.dot
-    card = torch.cuda.get_device_name(args.device) if args.device.type == "cuda" else "cpu"
-    record = {"argv": sys.argv[1:], "card": card, "torch": torch.__version__, "frames": args.frames, "topk": TOPK,
-              "dtype": str(dtype), "models": {}}
-    for model in args.models:
-        frame_len, skip, patches = LAYOUTS[model]
+    record = {"argv": sys.argv[1:], **card(args.device), "torch": torch.__version__, "frames": args.frames,
+              "topk": TOPK, "dtype": str(dtype), "models": {}}
+    for model, layout in layouts.items():
+        frame_len, skip, patches = layout.tokens_per_frame, layout.special_before, layout.num_patches
         gen = torch.Generator(device=args.device).manual_seed(0)
-        shape = (1, 16, args.frames * frame_len, 64)  # [B, H, N, D]: head 0's q and k, as the kernels read them
+        shape = (1, 16, layout.num_tokens, 64)  # [B, H, N, D]: head 0's q and k, as the kernels read them
         q = torch.randn(shape, generator=gen, device=args.device, dtype=dtype)
         k = torch.randn(shape, generator=gen, device=args.device, dtype=dtype)
         entries = args.frames * TOPK
@@ -101,7 +107,7 @@ def main(argv=None) -> int:
             print(f"[{model}] {name}: first {first:.3f} s, median {runs[name]['median_s']:.4f} s, "
                   f"differs from saf3r's {runs[name]['differs_from_saf3r']:.2e}", flush=True)
         record["models"][model] = {"tokens_per_frame": frame_len, "special_before": skip, "patches": patches,
-                                   "tokens": args.frames * frame_len, "runs": runs}
+                                   "tokens": layout.num_tokens, "runs": runs}
         del q, k, out, index, saf3r_index
         if args.device.type == "cuda":
             torch.cuda.empty_cache()

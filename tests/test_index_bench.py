@@ -1,5 +1,6 @@
 """``benchmarks/index_bench.py`` in its CPU smoke-test mode (Triton interpreter, fp32, one frame): it times saf3r's
-index kernel and a ``--compare`` module's, records where their indices differ, and refuses a malformed spec."""
+index kernel and a ``--compare`` module's at the adapter's reference layout, records where their indices differ, and
+refuses a malformed spec or an unknown model in one line."""
 import json
 import os
 import subprocess
@@ -33,3 +34,8 @@ def test_index_bench_cpu_smoke(tmp_path):
 def test_index_bench_refuses_a_compare_without_a_file(tmp_path):
     proc = run("--device", "cpu", "--out", str(tmp_path / "x.json"), "--compare", "base")
     assert proc.returncode == 2 and "--compare wants NAME=FILE" in proc.stderr
+
+
+def test_index_bench_refuses_an_unknown_model(tmp_path):
+    proc = run("--device", "cpu", "--out", str(tmp_path / "x.json"), "--models", "vggt2")
+    assert proc.returncode == 2 and "unknown model 'vggt2'" in proc.stderr
